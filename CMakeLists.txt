@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(BRISANCE_WERROR "Treat warnings as errors" ON)
+set(BRISANCE_ARCH "native" CACHE STRING "Instruction set for -march= (native: the building machine; x86-64-v2 or x86-64-v3 for portable binaries)")
 option(BRISANCE_BUILD_TESTS "Build the test suite" ON)
 option(BRISANCE_BUILD_BENCH "Build the benchmarks" ON)
 
@@ -30,7 +31,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(brisance_options INTERFACE)
 target_compile_options(brisance_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${BRISANCE_WERROR}>:-Werror>
-                       $<$<CONFIG:Release>:-O3 -march=x86-64-v2 -fno-math-errno>)
+                       $<$<CONFIG:Release>:-O3 -march=${BRISANCE_ARCH} -fno-math-errno>)
 target_include_directories(brisance_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(brisance_options INTERFACE BRISANCE_VERSION="${PROJECT_VERSION}")
 

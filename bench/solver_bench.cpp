@@ -78,18 +78,30 @@ BENCHMARK(Plate20kJoints)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicro
 /// A blasthole disc of about 9,000 triangles (0.6 m across, 100 mm hole) with seed 001's joints,
 /// contact and damping, stepped through the seed 001 pulse until about 2,700 joints have broken;
 /// the benchmark then times steps of the fragmented state, with contact active.
+std::unique_ptr<fdem::Solver> blast_disc() {
+  fdem::ModelSetup setup = sandstone_setup(mesh::generate_mesh({mesh::DomainShape::Kind::disc, 0.0, 0.0, 0.6},
+                                                               {{"hole", 0.0, 0.0, 0.1}}, {0.003, 0.008}));
+  setup.boundaries = {{"outer", fdem::BoundaryKind::non_reflecting}};
+  setup.loads.push_back({"hole", explosive::ExponentialPulse{1981.7e6, 25e-6}, 0.0, false});
+  setup.fracture = jointed_plate_setup().fracture;
+  setup.damping_ratio = 1.0;
+  setup.contact = contact::ContactParameters{78.2e9, 40.0 * M_PI / 180.0, 0.0};
+  auto solver = std::make_unique<fdem::Solver>(std::move(setup));
+  solver->set_time_step(0.5 * solver->stable_time_step().critical);
+  return solver;
+}
+
+/// Steps a blast disc until 2,700 joints have broken (or 1 ms); returns the step count.
+std::int64_t break_disc(fdem::Solver& solver) {
+  std::int64_t steps = 0;
+  for (; solver.joints().breaks.size() < 2700 && solver.time() < 1e-3; ++steps) solver.step();
+  return steps;
+}
+
 fdem::Solver& fragmented_disc() {
   static std::unique_ptr<fdem::Solver> solver = [] {
-    fdem::ModelSetup setup = sandstone_setup(mesh::generate_mesh({mesh::DomainShape::Kind::disc, 0.0, 0.0, 0.6},
-                                                                 {{"hole", 0.0, 0.0, 0.1}}, {0.003, 0.008}));
-    setup.boundaries = {{"outer", fdem::BoundaryKind::non_reflecting}};
-    setup.loads.push_back({"hole", explosive::ExponentialPulse{1981.7e6, 25e-6}, 0.0, false});
-    setup.fracture = jointed_plate_setup().fracture;
-    setup.damping_ratio = 1.0;
-    setup.contact = contact::ContactParameters{78.2e9, 40.0 * M_PI / 180.0, 0.0};
-    auto s = std::make_unique<fdem::Solver>(std::move(setup));
-    s->set_time_step(0.5 * s->stable_time_step().critical);
-    while (s->joints().breaks.size() < 2700 && s->time() < 1e-3) s->step();
+    auto s = blast_disc();
+    break_disc(*s);
     return s;
   }();
   return *solver;
@@ -100,8 +112,25 @@ void BlastDisc9kFragmented(benchmark::State& state) {
   run_steps(state, solver);
   state.counters["broken_joints"] = static_cast<double>(solver.joints().breaks.size());
   state.counters["contact_pairs"] = static_cast<double>(solver.contact_search()->pair_list().pairs.size());
+  state.counters["overlapping_pairs"] = static_cast<double>(solver.contact_energies().active_pairs);
 }
 BENCHMARK(BlastDisc9kFragmented)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+/// The whole blast of the disc, from intact rock until 2,700 joints have broken: the average
+/// throughput of a run, as a user sees it.
+void BlastDisc9kRun(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  double triangle_steps = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto solver = blast_disc();
+    state.ResumeTiming();
+    const std::int64_t steps = break_disc(*solver);
+    triangle_steps += static_cast<double>(steps) * static_cast<double>(solver->triangles().size());
+  }
+  state.counters["triangle_steps_per_second"] = benchmark::Counter(triangle_steps, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BlastDisc9kRun)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// The jointed plate with contact on, before anything breaks: intact pairs get no contact work.
 void Plate20kJointsContact(benchmark::State& state) {

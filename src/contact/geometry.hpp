@@ -7,10 +7,11 @@
 
 namespace brisance::contact {
 
-/// A point or vector in the plane [m].
+/// A point or vector in the plane [m]. Trivial, so that the polygon buffers of the narrow phase
+/// are not zeroed on every construction; write Point{} for the origin.
 struct Point {
-  double x = 0.0;
-  double y = 0.0;
+  double x;
+  double y;
 };
 
 constexpr Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
@@ -39,9 +40,10 @@ constexpr double twice_signed_area(const TriangleCorners& corners) {
   return cross(corners[1] - corners[0], corners[2] - corners[0]);
 }
 
-/// A convex polygon of at most ten vertices: a triangle cut by five half-planes has at most eight.
+/// A convex polygon of at most eight vertices: each half-plane cut adds at most one vertex, and a
+/// triangle is cut by at most five (three target edges, two sub-triangle lines).
 struct SmallPolygon {
-  std::array<Point, 10> vertex{};
+  std::array<Point, 8> vertex;  // only the first `count` are meaningful
   int count = 0;
 };
 

@@ -96,23 +96,27 @@ inline std::array<double, 2> edge_potential_integrals(const std::array<double, 3
 
 }  // namespace detail
 
-/// Energy ∫_{C∩T} φ_T dA of contactor C in target T's potential and its gradient with respect to
-/// the six corners (see the file comment). Both triangles counter-clockwise.
-inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCorners& target) {
-  ImmersionTerms terms;
-  const double target_area = 0.5 * twice_signed_area(target);
-  if (!(target_area > 0.0) || !(twice_signed_area(contactor) > 0.0)) return terms;
-  const double scale = 3.0 / target_area;  // φ = scale · a_k on S_k
-
-  // C ∩ T; a clip is skipped when the line leaves every vertex inside (the common shallow case).
+/// The overlap C ∩ T of two counter-clockwise triangles (fewer than 3 vertices when they do not
+/// overlap); a clip is skipped when the line leaves every vertex inside (the common shallow case).
+inline SmallPolygon triangle_overlap(const TriangleCorners& contactor, const TriangleCorners& target) {
   SmallPolygon overlap = polygon_of(contactor);
   for (int k = 0; k < 3; ++k) {
     const Point origin = target[k], direction = target[(k + 1) % 3] - target[k];
     bool all_inside = true;
     for (int v = 0; v < overlap.count; ++v) all_inside = all_inside && cross(direction, overlap.vertex[v] - origin) >= 0.0;
     if (!all_inside) overlap = clip_left(overlap, origin, direction);
-    if (overlap.count < 3) return terms;
+    if (overlap.count < 3) return {};
   }
+  return overlap;
+}
+
+/// Energy ∫_{C∩T} φ_T dA of contactor C in target T's potential and its gradient with respect to
+/// the six corners (see the file comment), given their overlap (triangle_overlap, which is the
+/// same region both ways). Both triangles counter-clockwise and of positive area.
+inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCorners& target, const SmallPolygon& overlap) {
+  ImmersionTerms terms;
+  const double target_area = 0.5 * twice_signed_area(target);
+  const double scale = 3.0 / target_area;  // φ = scale · a_k on S_k
   // Split C ∩ T among the sub-triangles S_k = {s_{k+1} ≥ 0, s_k ≤ 0}, with s_i(P) = (G − t_i) × (P − t_i)
   // the side of the line from G to corner i. Vertices are classified once; a piece is clipped
   // only where a line cuts it.
@@ -208,9 +212,11 @@ inline PairContact potential_contact(const TriangleCorners& a_absolute, const Tr
     a[i] = a_absolute[i] - origin;
     b[i] = b_absolute[i] - origin;
   }
-  if (triangles_separated(a, b)) return result;
-  const ImmersionTerms a_in_b = immerse(a, b);
-  const ImmersionTerms b_in_a = immerse(b, a);
+  if (!(twice_signed_area(a) > 0.0) || !(twice_signed_area(b) > 0.0) || triangles_separated(a, b)) return result;
+  const SmallPolygon overlap = triangle_overlap(a, b);
+  if (overlap.count < 3) return result;
+  const ImmersionTerms a_in_b = immerse(a, b, overlap);
+  const ImmersionTerms b_in_a = immerse(b, a, overlap);
   if (!(a_in_b.overlap_area > 0.0) && !(b_in_a.overlap_area > 0.0)) return result;
   result.active = true;
   for (int i = 0; i < 3; ++i) {
@@ -218,7 +224,7 @@ inline PairContact potential_contact(const TriangleCorners& a_absolute, const Tr
     result.force_b[i] = -penalty * (a_in_b.target_gradient[i] + b_in_a.contactor_gradient[i]);
   }
   result.energy = penalty * (a_in_b.energy + b_in_a.energy);
-  // Both directions clip the same region; take the larger estimate against round-off slivers.
+  // Both directions split the same region; take the larger sum against round-off slivers.
   const ImmersionTerms& region = a_in_b.overlap_area >= b_in_a.overlap_area ? a_in_b : b_in_a;
   result.overlap_area = region.overlap_area;
   result.overlap_centroid = (1.0 / region.overlap_area) * region.overlap_moment + origin;

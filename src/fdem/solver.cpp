@@ -61,22 +61,29 @@ void Solver::build_nodes_and_triangles() {
 void Solver::build_joints() {
   const std::size_t node_count = nodes_.size();
   const std::size_t triangle_slots = 3 * triangles_.size();
-  // Gather table over all force slots: 3 per triangle, then 4 per joint (a1, a2, b1, b2).
+  // Gather table over all force slots: 3 per triangle, then 4 per joint, corner-major (corner k =
+  // a1, a2, b1, b2 of joint j at slot 3T + kJ + j).
+  // The table is padded to the largest count (ELLPACK) and stored slot-major, gather_slots_[s·N + i],
+  // so that the node loop vectorises; padding points at a last slot that stays zero.
+  const std::size_t slot_total = triangle_slots + 4 * joints_.size();
   std::vector<std::int32_t> slot_count(node_count, 0);
   for (const auto& n : triangles_)
     for (int k = 0; k < 3; ++k) ++slot_count[n[k]];
   for (const auto& n : joints_.nodes)
     for (int k = 0; k < 4; ++k) ++slot_count[n[k]];
-  node_slot_offsets_.assign(node_count + 1, 0);
-  for (std::size_t i = 0; i < node_count; ++i) node_slot_offsets_[i + 1] = node_slot_offsets_[i] + slot_count[i];
-  node_slots_.resize(static_cast<std::size_t>(node_slot_offsets_.back()));
-  std::vector<std::int32_t> fill(node_slot_offsets_.begin(), node_slot_offsets_.end() - 1);
+  gather_width_ = padded_gather_width(*std::max_element(slot_count.begin(), slot_count.end()));
+  gather_slots_.assign(static_cast<std::size_t>(gather_width_) * node_count, static_cast<std::int32_t>(slot_total));
+  std::vector<std::size_t> fill(node_count, 0);
+  auto add_slot = [&](std::int32_t node, std::size_t slot) {
+    gather_slots_[fill[node]++ * node_count + node] = static_cast<std::int32_t>(slot);
+  };
   for (std::size_t t = 0; t < triangles_.size(); ++t)
-    for (int k = 0; k < 3; ++k) node_slots_[fill[triangles_[t][k]]++] = static_cast<std::int32_t>(3 * t + k);
+    for (int k = 0; k < 3; ++k) add_slot(triangles_[t][k], 3 * t + k);
   for (std::size_t j = 0; j < joints_.size(); ++j)
-    for (int k = 0; k < 4; ++k) node_slots_[fill[joints_.nodes[j][k]]++] = static_cast<std::int32_t>(triangle_slots + 4 * j + k);
-  slot_fx_.assign(triangle_slots + 4 * joints_.size(), 0.0);
+    for (std::size_t k = 0; k < 4; ++k) add_slot(joints_.nodes[j][k], triangle_slots + k * joints_.size() + j);
+  slot_fx_.assign(slot_total + 1, 0.0);
   slot_fy_.assign(slot_fx_.size(), 0.0);
+  joint_slow_.assign(joints_.size(), 0);
   if (setup_.damping_ratio > 0.0) {
     // η = k_μ 2 h √(E ρ) with the element size h = √(2 A₀).
     viscosity_.resize(triangles_.size());
@@ -255,41 +262,13 @@ void Solver::step() {
   double joint_stored = 0.0;
   if (energy_step && !joints_.nodes.empty()) joint_stored = joint_stored_energy_;
 
+  const bool runaway = integrate_nodes(dt, with_contact);
+  const auto node_count = static_cast<std::int64_t>(nodes_.size());
   double* __restrict x = nodes_.x.data();
   double* __restrict y = nodes_.y.data();
   double* __restrict vx = nodes_.vx.data();
   double* __restrict vy = nodes_.vy.data();
   const double* __restrict inverse_mass = nodes_.inverse_mass.data();
-  const double* __restrict slot_fx = slot_fx_.data();
-  const double* __restrict slot_fy = slot_fy_.data();
-  const std::int32_t* __restrict offsets = node_slot_offsets_.data();
-  const std::int32_t* __restrict slots = node_slots_.data();
-  const auto node_count = static_cast<std::int64_t>(nodes_.size());
-  const double speed_limit_squared = speed_limit_squared_;
-  double* __restrict contact_fx = contact_fx_.data();
-  double* __restrict contact_fy = contact_fy_.data();
-  int runaway = 0;
-  // Gather, update velocity then position; each node touches only itself.
-#pragma omp parallel for schedule(static) reduction(| : runaway)
-  for (std::int64_t i = 0; i < node_count; ++i) {
-    double fx = 0.0, fy = 0.0;
-    for (std::int32_t s = offsets[i]; s < offsets[i + 1]; ++s) {
-      fx += slot_fx[slots[s]];
-      fy += slot_fy[slots[s]];
-    }
-    if (with_contact) {  // the same branch for every node: predictable
-      fx += contact_fx[i], fy += contact_fy[i];
-      contact_fx[i] = contact_fy[i] = 0.0;
-    }
-    const double new_vx = vx[i] + dt * fx * inverse_mass[i];
-    const double new_vy = vy[i] + dt * fy * inverse_mass[i];
-    vx[i] = new_vx;
-    vy[i] = new_vy;
-    x[i] += dt * new_vx;
-    y[i] += dt * new_vy;
-    // NaN fails the comparison too, so this flags non-finite and runaway values alike.
-    runaway |= !(new_vx * new_vx + new_vy * new_vy < speed_limit_squared);
-  }
 
   // Corrections on the sparse boundary sets; each moves the position by Δt times its velocity change.
   auto set_velocity = [&](std::int32_t node, double new_vx, double new_vy) {

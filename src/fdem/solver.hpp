@@ -100,6 +100,8 @@ public:
   void pre_break_joints(const std::vector<std::int32_t>& joints);
   /// The contact search (pair list, number of searches), when contact is on.
   const contact::ContactSearch* contact_search() const { return contact_search_.get(); }
+  /// Contact energies and the number of overlapping pairs at the last step.
+  const contact::ContactEnergies& contact_energies() const { return contact_forces_.energies(); }
 
   /// Cauchy stress of one triangle at the current positions.
   CauchyStress triangle_stress(std::int32_t triangle) const;
@@ -116,6 +118,9 @@ private:
   template <bool damped>
   double triangle_loop(bool energy_step, double& damping_power);
   double joint_loop(std::int64_t step, double time);
+  /// Gathers nodal forces and advances velocities and positions; true if a speed ran away.
+  bool integrate_nodes(double dt, bool with_contact);
+  static int padded_gather_width(int count);
   void apply_external_loads();
   [[noreturn]] void report_blow_up() const;
 
@@ -142,9 +147,11 @@ private:
   std::int32_t fragment_label(std::int32_t triangle);
   std::vector<double> viscosity_;                    ///< η per triangle when damped [Pa s]
 
-  // Force slots, 3 per triangle then 4 per joint, and the node → slot gather table (CSR).
+  // Force slots, 3 per triangle then 4 per joint (corner-major), and the node → slot gather table.
   std::vector<double> slot_fx_, slot_fy_;
-  std::vector<std::int32_t> node_slot_offsets_, node_slots_;
+  std::vector<std::uint8_t> joint_slow_;  ///< per joint: needs the full cohesive law this step (scratch)
+  int gather_width_ = 3;                     ///< slots per node in the padded gather table
+  std::vector<std::int32_t> gather_slots_;   ///< slot s of node i at s·N + i (padding: the last, zero slot)
 
   // Sparse boundary data.
   std::vector<NodeConstraint> constraints_;

@@ -1,7 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// The element loops of a step: triangle forces (with or without viscous damping) and joints.
 /// Each writes only its own force slots, so both run in parallel without atomics.
+#include <omp.h>
+
 #include <algorithm>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 
 #include "fdem/solver.hpp"
 
@@ -46,29 +55,55 @@ double Solver::triangle_loop(bool energy_step, double& damping_power) {
 double Solver::joint_loop(std::int64_t step, double time) {
   const double* __restrict x = nodes_.x.data();
   const double* __restrict y = nodes_.y.data();
+  const auto joint_count = static_cast<std::int64_t>(joints_.size());
+  const auto stride = static_cast<std::size_t>(joint_count);
+  // Joint slots are corner-major (corner k of joint j at k·J + j), so the fast pass stores contiguously.
   double* __restrict slot_fx = slot_fx_.data() + 3 * triangles_.size();
   double* __restrict slot_fy = slot_fy_.data() + 3 * triangles_.size();
-  const auto joint_count = static_cast<std::int64_t>(joints_.size());
+  const auto* __restrict joint_nodes = joints_.nodes.data();
+  const double* __restrict inverse_length = joints_.inverse_length.data();
+  const auto* __restrict strength = joints_.strength.data();
+  const std::uint8_t* __restrict damaged = joints_.damaged.data();
+  const std::uint8_t* __restrict broken = joints_.broken.data();
+  std::uint8_t* __restrict slow = joint_slow_.data();
+  const fracture::CohesiveConstants constants = joints_.constants;
   double dissipated = 0.0, stored = 0.0;
   std::vector<std::int32_t> newly_broken;
 #pragma omp parallel reduction(+ : dissipated, stored)
   {
+    // Each thread takes one contiguous range through both passes.
+    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const std::int64_t begin = joint_count * thread / threads, end = joint_count * (thread + 1) / threads;
+    // Fast pass, vectorised: penalty forces of every joint as if intact and below its peaks.
+    double fast_stored = 0.0;
+#pragma omp simd reduction(+ : fast_stored)
+    for (std::int64_t j = begin; j < end; ++j) {
+      double energy;
+      const bool elastic = fracture::elastic_joint_forces(x, y, joint_nodes[j], inverse_length[j], strength[j], constants,
+                                                          slot_fx + j, slot_fy + j, stride, energy);
+      const bool fast = elastic & !(damaged[j] | broken[j]);
+      slow[j] = !fast;
+      fast_stored += fast ? energy : 0.0;
+    }
+    stored += fast_stored;
+    // Slow pass: broken joints carry nothing; damaged ones and those past a peak go through the full law.
     std::vector<std::int32_t> local_broken;
-#pragma omp for schedule(static) nowait
-    for (std::int64_t j = 0; j < joint_count; ++j) {
-      if (joints_.broken[j]) continue;
-      const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
-      dissipated += r.dissipated;
-      if (r.broken) {
+    for (std::int64_t j = begin; j < end; ++j) {
+      if (!slow[j]) continue;
+      if (!broken[j]) {
+        const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
+        dissipated += r.dissipated;
+        if (!r.broken) {
+          stored += r.stored_energy;
+          for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = r.fx[k], slot_fy[k * stride + j] = r.fy[k];
+          continue;
+        }
         // A joint that breaks pressed shut loses its penalty energy: contact takes over from scratch.
         dissipated += r.stored_energy;
         joints_.broken[j] = 1;
         local_broken.push_back(static_cast<std::int32_t>(j));
-        for (int k = 0; k < 4; ++k) slot_fx[4 * j + k] = slot_fy[4 * j + k] = 0.0;
-      } else {
-        stored += r.stored_energy;
-        for (int k = 0; k < 4; ++k) slot_fx[4 * j + k] = r.fx[k], slot_fy[4 * j + k] = r.fy[k];
       }
+      for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = slot_fy[k * stride + j] = 0.0;
     }
 #pragma omp critical(brisance_joint_breaks)
     newly_broken.insert(newly_broken.end(), local_broken.begin(), local_broken.end());
@@ -86,6 +121,78 @@ double Solver::joint_loop(std::int64_t step, double time) {
     }
   }
   return dissipated;
+}
+
+namespace {
+
+/// Gathers each node's forces from its slots (`width` per node, slot-major), adds contact forces,
+/// and advances velocity and position by central differences; true if a speed ran away.
+template <int width, bool with_contact>
+bool integrate_nodes_kernel(std::int64_t node_count, double dt, const std::int32_t* __restrict slots,
+                            const double* __restrict slot_fx, const double* __restrict slot_fy,
+                            double* __restrict contact_fx, double* __restrict contact_fy,
+                            const double* __restrict inverse_mass, double* __restrict x, double* __restrict y,
+                            double* __restrict vx, double* __restrict vy, double speed_limit_squared) {
+  int runaway = 0;
+#pragma omp parallel for schedule(static) reduction(| : runaway)
+  for (std::int64_t i = 0; i < node_count; ++i) {
+    double fx = 0.0, fy = 0.0;
+    for (int s = 0; s < width; ++s) {
+      const std::int32_t slot = slots[s * node_count + i];
+      fx += slot_fx[slot];
+      fy += slot_fy[slot];
+    }
+    // A compile-time branch: a run-time one becomes masked loads, which fault-suppress (slowly) on
+    // the empty contact arrays of a run without contact.
+    if constexpr (with_contact) {
+      fx += contact_fx[i], fy += contact_fy[i];
+      contact_fx[i] = contact_fy[i] = 0.0;
+    }
+    const double new_vx = vx[i] + dt * fx * inverse_mass[i];
+    const double new_vy = vy[i] + dt * fy * inverse_mass[i];
+    vx[i] = new_vx;
+    vy[i] = new_vy;
+    x[i] += dt * new_vx;
+    y[i] += dt * new_vy;
+    // NaN fails the comparison too, so this flags non-finite and runaway values alike.
+    runaway |= !(new_vx * new_vx + new_vy * new_vy < speed_limit_squared);
+  }
+  return runaway != 0;
+}
+
+template <bool with_contact, int... widths>
+bool dispatch_integrate_nodes(int width, std::integer_sequence<int, widths...>, auto&&... arguments) {
+  bool runaway = false;
+  const bool found =
+      ((width == widths && (runaway = integrate_nodes_kernel<widths, with_contact>(arguments...), true)) || ...);
+  if (!found) throw std::logic_error("integrate_nodes: unsupported slot width");
+  return runaway;
+}
+
+}  // namespace
+
+// Intrinsic FDEM meshes have 3 slots per node (its triangle and two joints); shared-node meshes
+// as many as triangles meet at a node. Padding to a compile-time width unrolls the gather.
+using GatherWidths = std::integer_sequence<int, 3, 4, 8, 12, 24>;
+
+int Solver::padded_gather_width(int count) {
+  for (const int width : {3, 4, 8, 12, 24})
+    if (count <= width) return width;
+  throw InputError(fmt::format("mesh: {} triangles meet at one node; at most 24 are supported", count));
+}
+
+bool Solver::integrate_nodes(double dt, bool with_contact) {
+  const auto node_count = static_cast<std::int64_t>(nodes_.size());
+  const auto arguments = std::make_tuple(node_count, dt, gather_slots_.data(), slot_fx_.data(), slot_fy_.data(),
+                                         contact_fx_.data(), contact_fy_.data(), nodes_.inverse_mass.data(),
+                                         nodes_.x.data(), nodes_.y.data(), nodes_.vx.data(), nodes_.vy.data(),
+                                         speed_limit_squared_);
+  return std::apply(
+      [&](auto... values) {
+        return with_contact ? dispatch_integrate_nodes<true>(gather_width_, GatherWidths{}, values...)
+                            : dispatch_integrate_nodes<false>(gather_width_, GatherWidths{}, values...);
+      },
+      arguments);
 }
 
 template double Solver::triangle_loop<true>(bool, double&);

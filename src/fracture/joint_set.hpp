@@ -73,19 +73,29 @@ struct JointResult {
   bool broken;           ///< both integration points reached D = 1
 };
 
+/// Current frame of a joint: unit tangent t along the mid-line from the a1/b1 midpoint to the
+/// a2/b2 one, its right normal n (from A into B), and the weight of each end, half the current length.
+struct JointFrame {
+  double tx, ty, nx, ny;
+  double weight;  ///< [m]
+};
+
+[[gnu::always_inline]] inline JointFrame joint_frame(const double* x, const double* y, const std::array<std::int32_t, 4>& n) {
+  const double ex = 0.5 * (x[n[1]] + x[n[3]] - x[n[0]] - x[n[2]]);
+  const double ey = 0.5 * (y[n[1]] + y[n[3]] - y[n[0]] - y[n[2]]);
+  const double current = std::sqrt(ex * ex + ey * ey);
+  const double inverse_current = 1.0 / current;
+  const double tx = ex * inverse_current, ty = ey * inverse_current;
+  return {tx, ty, ty, -tx, 0.5 * current};
+}
+
 /// Forces of joint j at the current positions: at each end pair the relative displacement
 /// d = x_b − x_a is split into opening o = d·n and slip s = d·t on the current mid-line of the
 /// joint (t along a1 → a2, n its right normal, pointing from A into B); the tractions act over
 /// half the current length each (Lobatto integration at the ends).
 [[gnu::always_inline]] inline JointResult joint_forces(const double* x, const double* y, JointSet& joints, std::size_t j) {
   const auto& n = joints.nodes[j];
-  const double m1x = 0.5 * (x[n[0]] + x[n[2]]), m1y = 0.5 * (y[n[0]] + y[n[2]]);
-  const double m2x = 0.5 * (x[n[1]] + x[n[3]]), m2y = 0.5 * (y[n[1]] + y[n[3]]);
-  const double ex = m2x - m1x, ey = m2y - m1y;
-  const double current = std::sqrt(ex * ex + ey * ey);
-  const double inverse_current = 1.0 / current;
-  const double tx = ex * inverse_current, ty = ey * inverse_current, nx = ty, ny = -tx;
-  const double weight = 0.5 * current;
+  const auto [tx, ty, nx, ny, weight] = joint_frame(x, y, n);
   // Recoverable energy per traction²: h/(2p) for each penalty, times the weight.
   const double normal_compliance = 0.5 * weight * joints.length[j] / joints.constants.normal_penalty;
   const double shear_compliance = 0.5 * weight * joints.length[j] / joints.constants.shear_penalty;
@@ -116,6 +126,37 @@ struct JointResult {
   }
   result.broken = broken_points == 2;
   return result;
+}
+
+/// The fast path of joint_forces for an intact joint whose two integration points both lie below
+/// their peaks (almost every joint, almost every step): the same penalty tractions, with no history
+/// touched and no branch, so that a loop over joints vectorises. The corner forces go to
+/// fx[k * stride], fy[k * stride] (a1, a2, b1, b2). Returns false, having written forces that must be
+/// discarded, when the joint needs the full law (joint_forces).
+[[gnu::always_inline]] inline bool elastic_joint_forces(const double* x, const double* y, const std::array<std::int32_t, 4>& n,
+                                                        double inverse_length, const JointStrength& strength,
+                                                        const CohesiveConstants& k, double* fx, double* fy, std::size_t stride,
+                                                        double& stored_energy) {
+  const auto [tx, ty, nx, ny, weight] = joint_frame(x, y, n);
+  const double normal_stiffness = k.normal_penalty * inverse_length, shear_stiffness = k.shear_penalty * inverse_length;
+  bool elastic = true;
+  double energy = 0.0;
+  for (int end = 0; end < 2; ++end) {
+    const std::int32_t a = n[end], b = n[2 + end];
+    const double dx = x[b] - x[a], dy = y[b] - y[a];
+    const double normal = normal_stiffness * (dx * nx + dy * ny), shear = shear_stiffness * (dx * tx + dy * ty);
+    elastic &= (normal <= strength.tensile_strength) &
+               (std::abs(shear) <= strength.cohesion + std::max(0.0, -normal) * strength.tan_friction);
+    const double fxe = weight * (normal * nx + shear * tx), fye = weight * (normal * ny + shear * ty);
+    fx[end * stride] = fxe;
+    fy[end * stride] = fye;
+    fx[(2 + end) * stride] = -fxe;
+    fy[(2 + end) * stride] = -fye;
+    energy += normal * normal / normal_stiffness + shear * shear / shear_stiffness;
+  }
+  // ½ σ²/k per point, times the point's weight.
+  stored_energy = 0.5 * weight * energy;
+  return elastic;
 }
 
 }  // namespace brisance::fracture
