@@ -25,6 +25,7 @@ struct NodeView {
 struct PairForces {
   std::array<Point, 3> on_a{}, on_b{};
   double normal_energy = 0.0, tangential_energy = 0.0, dissipated = 0.0;
+  double handed_over = 0.0;  ///< W at the first evaluation of a handover pair
   bool active = false;
 };
 
@@ -36,12 +37,29 @@ struct LawConstants {
   double penalty, friction_coefficient, tangential_stiffness, time_step;
 };
 
+/// The pair potential U(W) for an energy offset W₀ ≥ 0, and its slope dU/dW: U = W when W₀ = 0;
+/// otherwise 0 up to W₀, then a soft start (W − W₀)²/(2W₀) up to 2W₀, then W − 3W₀/2. U and the
+/// force U′(W) ∇W are continuous, so a pair that starts overlapping neither releases its energy
+/// nor gets a sudden preloaded force (which would chatter, and gain energy, in an explicit step).
+struct OffsetPotential {
+  double energy;  ///< U [J/m]
+  double slope;   ///< dU/dW
+};
+
+inline OffsetPotential offset_potential(double energy, double offset) {
+  if (!(offset > 0.0)) return {energy, 1.0};
+  const double excess = energy - offset;
+  if (excess <= 0.0) return {0.0, 0.0};
+  if (excess < offset) return {0.5 * excess * excess / offset, excess / offset};
+  return {excess - 0.5 * offset, 1.0};
+}
+
 /// One pair: potential contact, then friction at the overlap centroid P along the tangent of the
 /// total normal force. The friction force acts on A at P and, reversed, on B at the same P,
 /// distributed by each triangle's shape functions: momentum and angular momentum balance.
 inline PairForces evaluate_pair(const NodeView& nodes, const std::array<std::int32_t, 3>& a_nodes,
                                 const std::array<std::int32_t, 3>& b_nodes, const LawConstants& law,
-                                double& tangential_force) {
+                                double& tangential_force, double& energy_offset, PairStart& start) {
   PairForces out;
   TriangleCorners a, b;
   for (int k = 0; k < 3; ++k) {
@@ -54,20 +72,27 @@ inline PairForces evaluate_pair(const NodeView& nodes, const std::array<std::int
   const double b_min_x = std::min({b[0].x, b[1].x, b[2].x}), b_max_x = std::max({b[0].x, b[1].x, b[2].x});
   const double a_min_y = std::min({a[0].y, a[1].y, a[2].y}), a_max_y = std::max({a[0].y, a[1].y, a[2].y});
   const double b_min_y = std::min({b[0].y, b[1].y, b[2].y}), b_max_y = std::max({b[0].y, b[1].y, b[2].y});
-  if (a_max_x <= b_min_x || b_max_x <= a_min_x || a_max_y <= b_min_y || b_max_y <= a_min_y) {
-    tangential_force = 0.0;
-    return out;
+  const bool boxes_apart = a_max_x <= b_min_x || b_max_x <= a_min_x || a_max_y <= b_min_y || b_max_y <= a_min_y;
+  const PairContact contact = boxes_apart ? PairContact{} : potential_contact(a, b, law.penalty);
+  // The energy offset W₀ (see ContactPairList): set at the first evaluation, cleared once apart.
+  if (start != PairStart::settled) {
+    if (start == PairStart::handover) out.handed_over = contact.energy;
+    energy_offset = start == PairStart::fresh ? contact.energy : 0.0;
+    start = PairStart::settled;
   }
-  const PairContact contact = potential_contact(a, b, law.penalty);
-  if (!contact.active) {
-    tangential_force = 0.0;  // separated: the friction spring is released
+  if (!contact.active) energy_offset = 0.0;
+  const OffsetPotential potential = offset_potential(contact.energy, energy_offset);
+  if (!contact.active || !(potential.slope > 0.0)) {
+    tangential_force = 0.0;  // separated (or within the offset): the friction spring is released
     return out;
   }
   out.active = true;
-  out.on_a = contact.force_a;
-  out.on_b = contact.force_b;
-  out.normal_energy = contact.energy;
-  const Point total = contact.force_a[0] + contact.force_a[1] + contact.force_a[2];
+  for (int k = 0; k < 3; ++k) {
+    out.on_a[k] = potential.slope * contact.force_a[k];
+    out.on_b[k] = potential.slope * contact.force_b[k];
+  }
+  out.normal_energy = potential.energy;
+  const Point total = out.on_a[0] + out.on_a[1] + out.on_a[2];
   const double normal_force = std::sqrt(dot(total, total));
   if (!(law.friction_coefficient > 0.0) || !(normal_force > 0.0)) {
     tangential_force = 0.0;
@@ -136,7 +161,10 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
   if (y.size() != node_count || vx.size() != node_count || vy.size() != node_count || fx.size() != node_count ||
       fy.size() != node_count)
     throw std::invalid_argument("ContactForces::accumulate: node arrays differ in size");
-  if (pairs.tangential_force.size() != pairs.pairs.size()) pairs.tangential_force.resize(pairs.pairs.size(), 0.0);
+  // A list assembled by hand (not by ContactSearch) gets settled pairs with no history.
+  pairs.tangential_force.resize(pairs.pairs.size(), 0.0);
+  pairs.energy_offset.resize(pairs.pairs.size(), 0.0);
+  pairs.start.resize(pairs.pairs.size(), PairStart::settled);
 
   const NodeView nodes{x.data(), y.data(), vx.data(), vy.data()};
   const LawConstants law{parameters.penalty, std::tan(parameters.friction_angle), parameters.tangential_stiffness(),
@@ -144,8 +172,10 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
   const TrianglePair* __restrict pair_ids = pairs.pairs.data();
   const std::array<std::int32_t, 3>* __restrict corners = triangles.data();
   double* __restrict history = pairs.tangential_force.data();
+  double* __restrict energy_offsets = pairs.energy_offset.data();
+  PairStart* __restrict starts = pairs.start.data();
   const auto pair_count = static_cast<std::int64_t>(pairs.pairs.size());
-  double normal_energy = 0.0, tangential_energy = 0.0, dissipated = 0.0;
+  double normal_energy = 0.0, tangential_energy = 0.0, dissipated = 0.0, handed_over = 0.0;
   std::int64_t active = 0;
 
   // Threads only pay off beyond a few thousand pairs (waking a team costs microseconds).
@@ -158,9 +188,10 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
     double* __restrict slot_x = slot_fx_.data();
     double* __restrict slot_y = slot_fy_.data();
 #pragma omp parallel for if (parallel) schedule(dynamic, 512) \
-    reduction(+ : normal_energy, tangential_energy, dissipated, active)
+    reduction(+ : normal_energy, tangential_energy, dissipated, handed_over, active)
     for (std::int64_t p = 0; p < pair_count; ++p) {
-      const PairForces forces = evaluate_pair(nodes, corners[pair_ids[p][0]], corners[pair_ids[p][1]], law, history[p]);
+      const PairForces forces =
+          evaluate_pair(nodes, corners[pair_ids[p][0]], corners[pair_ids[p][1]], law, history[p], energy_offsets[p], starts[p]);
       for (int k = 0; k < 3; ++k) {
         slot_x[6 * p + k] = forces.on_a[k].x;
         slot_y[6 * p + k] = forces.on_a[k].y;
@@ -170,6 +201,7 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
       normal_energy += forces.normal_energy;
       tangential_energy += forces.tangential_energy;
       dissipated += forces.dissipated;
+      handed_over += forces.handed_over;
       active += forces.active ? 1 : 0;
     }
     const std::int32_t* __restrict gather_nodes = gather_nodes_.data();
@@ -196,7 +228,8 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
     double* __restrict out_x = fx.data();
     double* __restrict out_y = fy.data();
     const auto node_total = static_cast<std::int64_t>(node_count);
-#pragma omp parallel if (thread_limit > 1) reduction(+ : normal_energy, tangential_energy, dissipated, active)
+#pragma omp parallel if (thread_limit > 1) \
+    reduction(+ : normal_energy, tangential_energy, dissipated, handed_over, active)
     {
       const int threads = omp_get_num_threads();
       double* own_x = out_x;
@@ -210,7 +243,8 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
       for (std::int64_t p = 0; p < pair_count; ++p) {
         const auto& a_nodes = corners[pair_ids[p][0]];
         const auto& b_nodes = corners[pair_ids[p][1]];
-        const PairForces forces = evaluate_pair(nodes, a_nodes, b_nodes, law, history[p]);
+        const PairForces forces = evaluate_pair(nodes, a_nodes, b_nodes, law, history[p], energy_offsets[p], starts[p]);
+        handed_over += forces.handed_over;
         if (!forces.active) continue;
         for (int k = 0; k < 3; ++k) {
           own_x[a_nodes[k]] += forces.on_a[k].x;
@@ -241,6 +275,7 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
   energies_.normal_elastic = normal_energy;
   energies_.tangential_elastic = tangential_energy;
   energies_.frictional_dissipation += dissipated;
+  energies_.handed_over = handed_over;
   energies_.active_pairs = active;
 }
 

@@ -33,6 +33,7 @@ struct ContactEnergies {
   double normal_elastic = 0.0;          ///< Σ W of the potential contact at the positions of the last call
   double tangential_elastic = 0.0;      ///< Σ F_t²/(2 k_t) stored in the friction springs after the last call
   double frictional_dissipation = 0.0;  ///< Σ μ F_n × plastic slip, cumulative over all calls
+  double handed_over = 0.0;             ///< Σ W of the handover pairs first evaluated in the last call
   std::int64_t active_pairs = 0;        ///< pairs that overlapped in the last call
   /// Elastic energy stored in the contacts (normal potential plus tangential springs) [J/m].
   double elastic() const { return normal_elastic + tangential_elastic; }

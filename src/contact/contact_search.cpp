@@ -36,11 +36,11 @@ bool ContactSearch::update(std::span<const double> x, std::span<const double> y,
   if (!needs_search(x, y, triangles.size())) return false;
   grid_.find_pairs(x, y, triangles, buffer_, found_);
   if (excluded_) std::erase_if(found_, [&](const TrianglePair& pair) { return excluded_(pair[0], pair[1]); });
-  previous_pairs_.swap(list_.pairs);
-  previous_force_.swap(list_.tangential_force);
+  const std::uint64_t generation = list_.generation;
+  std::swap(previous_, list_);
   list_.pairs.swap(found_);
-  carry_history(previous_pairs_, previous_force_);
-  ++list_.generation;
+  carry_history(previous_);
+  list_.generation = generation + 1;
   reference_x_.assign(x.begin(), x.end());
   reference_y_.assign(y.begin(), y.end());
   reference_triangles_ = triangles.size();
@@ -49,14 +49,33 @@ bool ContactSearch::update(std::span<const double> x, std::span<const double> y,
   return true;
 }
 
-void ContactSearch::carry_history(const std::vector<TrianglePair>& old_pairs, const std::vector<double>& old_force) {
+namespace {
+
+/// Appends a pair with its history (from `from`, index `index`) or as new.
+void append_pair(ContactPairList& to, const TrianglePair& pair, const ContactPairList* from, std::size_t index,
+                 PairStart new_start) {
+  to.pairs.push_back(pair);
+  to.tangential_force.push_back(from ? from->tangential_force[index] : 0.0);
+  to.energy_offset.push_back(from ? from->energy_offset[index] : 0.0);
+  to.start.push_back(from ? from->start[index] : new_start);
+}
+
+}  // namespace
+
+void ContactSearch::carry_history(const ContactPairList& old_list) {
   // Both lists are sorted by (i, j): one merge walk finds the pairs that persist.
-  list_.tangential_force.assign(list_.pairs.size(), 0.0);
+  std::vector<TrianglePair> pairs;
+  pairs.swap(list_.pairs);
+  list_.tangential_force.clear();
+  list_.energy_offset.clear();
+  list_.start.clear();
   std::size_t old_index = 0;
-  for (std::size_t i = 0; i < list_.pairs.size() && old_index < old_pairs.size(); ++i) {
-    while (old_index < old_pairs.size() && old_pairs[old_index] < list_.pairs[i]) ++old_index;
-    if (old_index < old_pairs.size() && old_pairs[old_index] == list_.pairs[i])
-      list_.tangential_force[i] = old_force[old_index];
+  for (const TrianglePair& pair : pairs) {
+    while (old_index < old_list.pairs.size() && old_list.pairs[old_index] < pair) ++old_index;
+    const bool persists = old_index < old_list.pairs.size() && old_list.pairs[old_index] == pair;
+    // The first search meets the geometry as given: its overlaps are real and act at once.
+    append_pair(list_, pair, persists ? &old_list : nullptr, old_index,
+                search_count_ == 0 ? PairStart::settled : PairStart::fresh);
   }
 }
 
@@ -72,27 +91,21 @@ void ContactSearch::insert_pairs(std::span<const TrianglePair> added) {
   if (sorted.empty()) return;
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  std::vector<TrianglePair> merged;
-  std::vector<double> merged_force;
-  merged.reserve(list_.pairs.size() + sorted.size());
-  merged_force.reserve(list_.pairs.size() + sorted.size());
+  ContactPairList merged;
+  merged.generation = list_.generation + 1;
   std::size_t old_index = 0, new_index = 0;
   while (old_index < list_.pairs.size() || new_index < sorted.size()) {
     const bool take_old =
         new_index == sorted.size() || (old_index < list_.pairs.size() && list_.pairs[old_index] <= sorted[new_index]);
     if (take_old) {
       if (new_index < sorted.size() && list_.pairs[old_index] == sorted[new_index]) ++new_index;  // already listed
-      merged.push_back(list_.pairs[old_index]);
-      merged_force.push_back(list_.tangential_force[old_index]);
+      append_pair(merged, list_.pairs[old_index], &list_, old_index, PairStart::settled);
       ++old_index;
     } else {
-      merged.push_back(sorted[new_index++]);
-      merged_force.push_back(0.0);
+      append_pair(merged, sorted[new_index++], nullptr, 0, PairStart::handover);
     }
   }
-  list_.pairs.swap(merged);
-  list_.tangential_force.swap(merged_force);
-  ++list_.generation;
+  std::swap(list_, merged);
 }
 
 }  // namespace brisance::contact

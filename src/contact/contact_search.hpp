@@ -16,10 +16,28 @@
 
 namespace brisance::contact {
 
-/// The candidate pairs and the per-pair history of the tangential (friction) spring, aligned.
+/// How a pair's first evaluation treats an overlap the two triangles already have.
+enum class PairStart : std::uint8_t {
+  settled = 0,   ///< evaluated before: nothing special
+  fresh = 1,     ///< new to the list: an existing overlap becomes the pair's zero of energy
+  handover = 2,  ///< takes over from a bond that just broke: the overlap acts at once, and its energy is reported
+};
+
+/// The candidate pairs and their per-pair history, aligned: the tangential (friction) spring and
+/// the energy offset of the normal potential.
+///
+/// Energy offset W₀: two triangles that start to interact while already overlapping (corner
+/// neighbours in a piece of rock that has just split, whose compression the joints around their
+/// shared vertex carried until now) would release the overlap's potential energy W at once, as
+/// kinetic energy from nothing. Such a pair keeps W₀, its energy at the first evaluation, as an
+/// offset: its potential is 0 up to W₀ and then starts softly (ContactForces), and the offset is
+/// cleared once the triangles separate. It is a function of the positions while it lasts, so
+/// contact stays conservative.
 struct ContactPairList {
   std::vector<TrianglePair> pairs;        ///< (i < j), sorted by (i, j)
   std::vector<double> tangential_force;   ///< F_t on triangle i along t = ẑ × n [N/m], one per pair
+  std::vector<double> energy_offset;      ///< W₀ [J/m], one per pair
+  std::vector<PairStart> start;           ///< one per pair
   std::uint64_t generation = 0;           ///< changes whenever `pairs` changes (for cached gathers)
 };
 
@@ -45,7 +63,9 @@ public:
   /// Replaces the exclusion predicate; takes effect at the next search (call invalidate()).
   void set_exclusion(ExclusionPredicate excluded) { excluded_ = std::move(excluded); }
   /// Adds pairs (any order, i ≠ j) with zero friction history until the next search, e.g. the
-  /// two triangles of a joint that just broke. Cheaper than a search: O(list + added log added).
+  /// two triangles of a joint that just broke; they start as PairStart::handover. Cheaper than a
+  /// search: O(list + added log added). Pairs that a search finds for the first time start fresh,
+  /// except in the first search, which takes the geometry as given (PairStart::settled).
   void insert_pairs(std::span<const TrianglePair> added);
 
   const ContactPairList& pair_list() const { return list_; }
@@ -56,14 +76,14 @@ public:
 
 private:
   bool needs_search(std::span<const double> x, std::span<const double> y, std::size_t triangle_count) const;
-  void carry_history(const std::vector<TrianglePair>& old_pairs, const std::vector<double>& old_force);
+  void carry_history(const ContactPairList& old_list);
 
   double buffer_;
   ExclusionPredicate excluded_;
   CellGrid grid_;
   ContactPairList list_;
-  std::vector<TrianglePair> found_, previous_pairs_;
-  std::vector<double> previous_force_;
+  std::vector<TrianglePair> found_;
+  ContactPairList previous_;
   std::vector<double> reference_x_, reference_y_;  ///< node positions at the last search
   std::size_t reference_triangles_ = 0;
   std::int64_t search_count_ = 0;

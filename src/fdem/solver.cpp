@@ -255,9 +255,13 @@ void Solver::step() {
     contact_after_breaks(breaks_before);
     contact_search_->update(nodes_.x, nodes_.y, triangles_);
     with_contact = !contact_search_->pair_list().pairs.empty();
-    if (with_contact)
+    if (with_contact) {
       contact_forces_.accumulate(nodes_.x, nodes_.y, nodes_.vx, nodes_.vy, triangles_, contact_search_->pair_list(),
                                  *setup_.contact, dt, contact_fx_, contact_fy_);
+      // A joint that broke pressed shut booked its penalty energy as dissipated; the part that its
+      // faces' contact now stores (same positions) was handed over, not lost.
+      joint_dissipated_ -= contact_forces_.energies().handed_over;
+    }
   }
   double joint_stored = 0.0;
   if (energy_step && !joints_.nodes.empty()) joint_stored = joint_stored_energy_;
@@ -300,6 +304,7 @@ void Solver::step() {
       set_velocity(c.node, vx[c.node] - along * c.dx, vy[c.node] - along * c.dy);
     }
   }
+  double body_power = 0.0;
   for (std::size_t b = 0; b < body_nodes_.size(); ++b) {
     const KinematicBody& body = setup_.kinematic_bodies[b];
     double force_x = 0.0, force_y = 0.0;
@@ -309,10 +314,13 @@ void Solver::step() {
       set_velocity(node, body.velocity_x, body.velocity_y);
     }
     body_forces_[b] = {force_x, force_y};
+    // The body's drive does work against the sample: its force −F on the nodes at the body's velocity.
+    body_power -= force_x * body.velocity_x + force_y * body.velocity_y;
   }
   // Work of loads and dashpots over the step with the mid-step velocity v^n = (v^{n−½} + v^{n+½})/2,
   // split into the halves before and after t^n: the energies sampled at t^n pair with the first.
-  double work_before = 0.0, work_after = 0.0, absorbed_before = 0.0, absorbed_after = 0.0;
+  // The kinematic bodies move at constant velocity, so their power is the same in both halves.
+  double work_before = body_power, work_after = body_power, absorbed_before = 0.0, absorbed_after = 0.0;
   for (std::size_t i = 0; i < loaded; ++i) {
     const std::int32_t node = loaded_nodes_[i];
     work_before += load_fx_[i] * saved_vx_[i] + load_fy_[i] * saved_vy_[i];

@@ -25,7 +25,7 @@ struct NodeArrays {
 struct Energies {
   double kinetic = 0.0;          ///< ½ v^{n−½}·M v^{n+½}
   double strain = 0.0;           ///< Σ A₀ W(E) at x^n
-  double external_work = 0.0;    ///< ∫ f_ext · v dt of the pressure loads up to t^n
+  double external_work = 0.0;    ///< ∫ f_ext · v dt of the pressure loads and kinematic bodies up to t^n
   double boundary_absorbed = 0.0;///< ∫ v · C v dt of the non-reflecting dashpots up to t^n
   double joint_stored = 0.0;     ///< recoverable penalty energy of the joints at t^n
   double fracture = 0.0;         ///< dissipated by the joints (cohesive softening) up to t^n
@@ -95,8 +95,9 @@ public:
   /// The cohesive joints (empty for a continuum run).
   const fracture::JointSet& joints() const { return joints_; }
   bool has_joints() const { return !joints_.nodes.empty(); }
-  /// Breaks the given joints before the run (pre-existing cracks, notches): they carry no
-  /// cohesion from the start, and their faces interact by contact only.
+  /// Breaks the given joints now, before the run (pre-existing cracks, notches) or during it: they
+  /// carry no cohesion from then on and their faces interact by contact only; the penalty energy
+  /// they stored counts as dissipated, less what their faces' contact takes over.
   void pre_break_joints(const std::vector<std::int32_t>& joints);
   /// The contact search (pair list, number of searches), when contact is on.
   const contact::ContactSearch* contact_search() const { return contact_search_.get(); }

@@ -49,15 +49,27 @@ void Solver::build_contact() {
 }
 
 void Solver::pre_break_joints(const std::vector<std::int32_t>& joints) {
+  std::vector<contact::TrianglePair> faces;
   for (const std::int32_t j : joints) {
-    joints_.broken.at(static_cast<std::size_t>(j)) = 1;
+    if (joints_.broken.at(static_cast<std::size_t>(j))) continue;
+    // Its penalty energy at the current positions is lost, as when a joint breaks in the run
+    // (evaluated on a copy of its history, which the break then overwrites).
+    const fracture::CohesiveState saved[2] = {joints_.state[2 * j], joints_.state[2 * j + 1]};
+    joint_dissipated_ += fracture::joint_forces(nodes_.x.data(), nodes_.y.data(), joints_, static_cast<std::size_t>(j)).stored_energy;
+    joints_.state[2 * j] = saved[0];
+    joints_.state[2 * j + 1] = saved[1];
+    joints_.broken[j] = 1;
     joints_.state[2 * j].damage_i = joints_.state[2 * j + 1].damage_i = 1.0;
     joints_.damaged[j] = 1;
     const auto& pair = joints_.triangles[j];
     if (contact_search_) contact_active_[pair[0]] = contact_active_[pair[1]] = 1;
+    faces.push_back({std::min(pair[0], pair[1]), std::max(pair[0], pair[1])});
   }
   fragments_stale_ = true;
-  if (contact_search_) contact_search_->invalidate();
+  if (!contact_search_) return;
+  // The faces take over at once (handover), and the next search finds the new neighbours.
+  contact_search_->insert_pairs(faces);
+  contact_search_->invalidate();
 }
 
 std::int32_t Solver::fragment_label(std::int32_t triangle) {

@@ -74,30 +74,30 @@ inline double triangle_forces(double x0, double y0, double x1, double y1, double
   return r.area * s.energy_density;
 }
 
-/// Internal forces with element viscous damping added: Cauchy viscous stress σ_v = η sym(Ḟ F⁻¹)
-/// (η times the rate of deformation, objective under rigid spin), as first Piola–Kirchhoff
-/// P_v = J σ_v F⁻ᵀ. Returns the strain energy; `viscous_power` gets the power of the viscous
-/// forces on the nodes, −A₀ P_v : Ḟ (≤ 0) [W/m].
+/// Internal forces with element viscous damping added: a Kelvin–Voigt viscous stress on the
+/// Green strain rate, S_v = η Ė with Ė = sym(FᵀḞ) (objective under rigid spin), so P_v = F S_v.
+/// At small strain this is Munjiza's (2004, section 4.6) viscous Cauchy stress η sym(Ḟ F⁻¹); unlike
+/// that form it carries no 1/det F, so a triangle crushed towards zero area does not stiffen its
+/// damping without bound and break the explicit step's stability (it did, in failing UCS samples,
+/// pumping kinetic energy into crushed corners). Returns the strain energy; `viscous_power` gets
+/// the power of the viscous forces on the nodes, −A₀ P_v : Ḟ = −A₀ η Ė : Ė (≤ 0) [W/m].
 inline double damped_triangle_forces(const double* x, const double* y, const double* vx, const double* vy,
                                      const TriangleReference& r, double lambda, double mu, double viscosity,
                                      double* fx, double* fy, double& viscous_power) {
   const DeformationGradient f = deformation_gradient(x[0], y[0], x[1], y[1], x[2], y[2], r);
   const DeformationGradient rate = deformation_gradient(vx[0], vy[0], vx[1], vy[1], vx[2], vy[2], r);
-  const PiolaStress s = st_venant_kirchhoff(f, lambda, mu);
-  FirstPiola p = first_piola(f, s);
-  // J L = Ḟ adj(F), adj(F) = [[f11, −f01], [−f10, f00]]; σ_v = η sym(L).
-  const double jacobian = f.f00 * f.f11 - f.f01 * f.f10;
-  const double l00 = rate.f00 * f.f11 - rate.f01 * f.f10, l01 = -rate.f00 * f.f01 + rate.f01 * f.f00;
-  const double l10 = rate.f10 * f.f11 - rate.f11 * f.f10, l11 = -rate.f10 * f.f01 + rate.f11 * f.f00;
-  const double scale = viscosity / jacobian;
-  const double v00 = scale * l00, v11 = scale * l11, v01 = 0.5 * scale * (l01 + l10);
-  // P_v = J σ_v F⁻ᵀ = σ_v [[f11, −f10], [−f01, f00]].
-  const double q00 = v00 * f.f11 - v01 * f.f01, q01 = -v00 * f.f10 + v01 * f.f00;
-  const double q10 = v01 * f.f11 - v11 * f.f01, q11 = -v01 * f.f10 + v11 * f.f00;
-  viscous_power = -r.area * (q00 * rate.f00 + q01 * rate.f01 + q10 * rate.f10 + q11 * rate.f11);
-  p.p00 += q00, p.p01 += q01, p.p10 += q10, p.p11 += q11;
-  piola_forces(p, r, fx, fy);
-  return r.area * s.energy_density;
+  PiolaStress s = st_venant_kirchhoff(f, lambda, mu);
+  // Ė = ½ (ḞᵀF + FᵀḞ).
+  const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
+  const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
+  const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
+  viscous_power = -r.area * viscosity * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
+  const double energy = r.area * s.energy_density;
+  s.s00 += viscosity * rate00;
+  s.s11 += viscosity * rate11;
+  s.s01 += viscosity * rate01;
+  piola_forces(first_piola(f, s), r, fx, fy);
+  return energy;
 }
 
 /// In-plane Cauchy stress [Pa], tension positive.

@@ -57,6 +57,7 @@ Assembled assemble(const Mesh& mesh, const ContactPairList& list, AssemblyStrate
                    const ContactParameters& parameters, int repeats = 1) {
   Assembled out;
   ContactPairList pairs = list;  // the friction history is updated in place
+  pairs.start.assign(pairs.pairs.size(), PairStart::settled);  // the kernel's full force from the first call
   ContactForces forces(strategy);
   for (int r = 0; r < repeats; ++r) {
     out.fx.assign(mesh.x.size(), 1.0);  // accumulate must add to what is there

@@ -95,5 +95,45 @@ TEST(CohesionToContact, SwitchCreatesNoEnergy) {
   EXPECT_LT(largest_error, 0.01 * after) << "energy balance error " << largest_error << " J/m";
 }
 
+// A piece of rock that splits while compressed: corner neighbours across the new crack already
+// overlap (the joints around their shared vertex carried that compression while they were one
+// piece, so they had no contact). Contact between them must start from that overlap, not release
+// its energy. Every triangle is swollen about its centroid, so all neighbours press on each other;
+// after 50 steps the column of joints on x = 0 is broken mid-run. From then on, mechanical energy
+// plus what joints and friction dissipated may not grow.
+TEST(CohesionToContact, SplitUnderCompressionCreatesNoEnergy) {
+  Pressed swollen(false);
+  auto& nodes = swollen.c.solver.nodes();
+  const auto& triangles = swollen.c.solver.triangles();
+  for (std::size_t i = 0; i < nodes.size(); ++i) nodes.x[i] = nodes.x0[i], nodes.y[i] = nodes.y0[i];  // undo the push
+  constexpr double swelling = 2e-4;  // joint stress about p_n 2e-4 (h/3)/h = 36 MPa
+  for (const auto& t : triangles) {
+    const double cx = (nodes.x0[t[0]] + nodes.x0[t[1]] + nodes.x0[t[2]]) / 3.0;
+    const double cy = (nodes.y0[t[0]] + nodes.y0[t[1]] + nodes.y0[t[2]]) / 3.0;
+    for (const std::int32_t n : t) {
+      nodes.x[n] = cx + (1.0 + swelling) * (nodes.x0[n] - cx);
+      nodes.y[n] = cy + (1.0 + swelling) * (nodes.y0[n] - cy);
+    }
+  }
+  auto accounted = [&] {
+    const double mechanical = swollen.mechanical_energy();
+    const fdem::Energies& e = swollen.c.solver.energies();
+    return mechanical + e.fracture + e.friction;
+  };
+  for (int n = 0; n < 50; ++n) accounted();
+  const double before = accounted();
+  swollen.c.solver.pre_break_joints(swollen.interface);
+  double highest = 0.0, contact = 0.0;
+  for (int n = 0; n < 2000; ++n) {
+    highest = std::max(highest, accounted());
+    contact = std::max(contact, swollen.c.solver.energies().contact_elastic);
+  }
+  std::printf("split under compression: accounted energy %.5g J/m before, at most %.5g J/m after; contact up to %.3g J/m\n", before, highest, contact);
+  EXPECT_GT(contact, 0.0) << "the crack faces must press by contact";
+  // 0.5 %: room for the integrator's O(Δt²) exchange between kinetic and stored energy while the
+  // swollen blocks ring (measured: no rise at all, 10.471 J/m before and at most 10.470 after).
+  EXPECT_LE(highest, before * 1.005) << "energy was created when the piece split";
+}
+
 }  // namespace
 }  // namespace brisance::verification
