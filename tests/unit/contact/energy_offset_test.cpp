@@ -43,6 +43,13 @@ Evaluation evaluate(const TwoTriangles& pair, ContactPairList& list, ContactForc
   return {forces.energies().normal_elastic, fx[0], forces.energies().handed_over};
 }
 
+ContactPairList single_pair(PairStart start) {
+  ContactPairList list;
+  list.pairs = {{0, 1}};
+  list.start = {start};
+  return list;
+}
+
 ContactParameters frictionless() {
   ContactParameters parameters;
   parameters.penalty = 78.2e9;
@@ -52,9 +59,7 @@ ContactParameters frictionless() {
 TEST(EnergyOffset, FreshPairStartsFromItsOverlapSoftly) {
   const ContactParameters parameters = frictionless();
   TwoTriangles pair;
-  ContactPairList list;
-  list.pairs = {{0, 1}};
-  list.start = {PairStart::fresh};
+  ContactPairList list = single_pair(PairStart::fresh);
   ContactForces forces;
   const double initial = pair.kernel(parameters.penalty).energy;
   ASSERT_GT(initial, 0.0) << "the triangles must start overlapping";
@@ -97,9 +102,7 @@ TEST(EnergyOffset, FreshPairStartsFromItsOverlapSoftly) {
 TEST(EnergyOffset, HandoverPairActsAtOnceAndReportsItsEnergy) {
   const ContactParameters parameters = frictionless();
   TwoTriangles pair;
-  ContactPairList list;
-  list.pairs = {{0, 1}};
-  list.start = {PairStart::handover};
+  ContactPairList list = single_pair(PairStart::handover);
   ContactForces forces;
   const PairContact kernel = pair.kernel(parameters.penalty);
   ASSERT_GT(kernel.energy, 0.0);
