@@ -129,7 +129,8 @@ int main(int argc, char** argv) {
   CalibrateArguments calibration;
   auto* calibrate_command = app.add_subcommand(
       "calibrate", "numerical UCS and Brazilian tests of the scenario's rock (seed 001 section 3); with --target, "
-                   "search E, nu, f_t and c that reproduce the targets");
+                   "search E, nu and the joint strengths (f_t and c, with the fracture energies as strength²) that "
+                   "reproduce the targets");
   calibrate_command->add_option("scenario", scenario_file, "scenario file (.toml): its [rock] and [fracture] are tested")->required();
   calibrate_command->add_option("-o,--output", calibration.output, "output folder (default: results/<scenario name>_calibration/)");
   calibrate_command->add_option("--tests", calibration.tests, "tests to run, comma separated: ucs, brazilian")->capture_default_str();

@@ -50,6 +50,9 @@ void Solver::build_nodes_and_triangles() {
     const double third = setup_.rock.density * references_[t].area / 3.0;
     for (int k = 0; k < 3; ++k) nodes_.mass[n[k]] += third;
   }
+  owned_nodes_ = true;
+  for (std::size_t t = 0; t < triangles_.size() && owned_nodes_; ++t)
+    for (int k = 0; k < 3; ++k) owned_nodes_ = owned_nodes_ && triangles_[t][k] == static_cast<std::int32_t>(3 * t + k);
   nodes_.inverse_mass.resize(node_count);
   for (std::size_t i = 0; i < node_count; ++i) {
     if (!(nodes_.mass[i] > 0.0))
@@ -84,6 +87,10 @@ void Solver::build_joints() {
   slot_fx_.assign(slot_total + 1, 0.0);
   slot_fy_.assign(slot_fx_.size(), 0.0);
   joint_slow_.assign(joints_.size(), 0);
+  uniform_joint_strength_ = std::all_of(joints_.strength.begin(), joints_.strength.end(), [&](const auto& s) {
+    const auto& first = joints_.strength.front();
+    return s.tensile_strength == first.tensile_strength && s.cohesion == first.cohesion && s.tan_friction == first.tan_friction;
+  });
   if (setup_.damping_ratio > 0.0) {
     // η = k_μ 2 h √(E ρ) with the element size h = √(2 A₀).
     viscosity_.resize(triangles_.size());
@@ -246,8 +253,11 @@ void Solver::step() {
   }
 
   double damping_power = 0.0;
-  const double strain = setup_.damping_ratio > 0.0 ? triangle_loop<true>(energy_step, damping_power)
-                                                   : triangle_loop<false>(energy_step, damping_power);
+  const bool damped = setup_.damping_ratio > 0.0;
+  const double strain = damped ? (owned_nodes_ ? triangle_loop<true, true>(energy_step, damping_power)
+                                               : triangle_loop<true, false>(energy_step, damping_power))
+                               : (owned_nodes_ ? triangle_loop<false, true>(energy_step, damping_power)
+                                               : triangle_loop<false, false>(energy_step, damping_power));
   const std::size_t breaks_before = joints_.breaks.size();
   if (!joints_.nodes.empty()) joint_dissipated_ += joint_loop(step_count_, time_);
   bool with_contact = false;

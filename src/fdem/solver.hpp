@@ -116,7 +116,7 @@ private:
   void build_boundary_conditions();
   void compute_stable_time_step();
   void build_joints();
-  template <bool damped>
+  template <bool damped, bool owned>
   double triangle_loop(bool energy_step, double& damping_power);
   double joint_loop(std::int64_t step, double time);
   /// Gathers nodal forces and advances velocities and positions; true if a speed ran away.
@@ -150,7 +150,9 @@ private:
 
   // Force slots, 3 per triangle then 4 per joint (corner-major), and the node → slot gather table.
   std::vector<double> slot_fx_, slot_fy_;
+  bool uniform_joint_strength_ = false;   ///< every joint has the same strength (no variation)
   std::vector<std::uint8_t> joint_slow_;  ///< per joint: needs the full cohesive law this step (scratch)
+  bool owned_nodes_ = false;                 ///< triangle t has nodes 3t, 3t+1, 3t+2 (a jointed mesh)
   int gather_width_ = 3;                     ///< slots per node in the padded gather table
   std::vector<std::int32_t> gather_slots_;   ///< slot s of node i at s·N + i (padding: the last, zero slot)
 

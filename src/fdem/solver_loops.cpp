@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -16,7 +17,7 @@
 
 namespace brisance::fdem {
 
-template <bool damped>
+template <bool damped, bool owned>
 double Solver::triangle_loop(bool energy_step, double& damping_power) {
   const double* __restrict x = nodes_.x.data();
   const double* __restrict y = nodes_.y.data();
@@ -31,9 +32,13 @@ double Solver::triangle_loop(bool energy_step, double& damping_power) {
   const double lambda = lambda_, mu = mu_;
   double strain = 0.0, power = 0.0;
   // Internal forces: each triangle writes only its own three slots.
-#pragma omp parallel for schedule(static) reduction(+ : strain, power)
+#pragma omp parallel for simd schedule(simd : static) reduction(+ : strain, power) if (simd : owned)
   for (std::int64_t t = 0; t < triangle_count; ++t) {
-    const auto& n = triangles[t];
+    // Owned nodes (intrinsic FDEM: triangle t has nodes 3t, 3t+1, 3t+2) are read contiguously.
+    const std::array<std::int32_t, 3> n =
+        owned ? std::array<std::int32_t, 3>{static_cast<std::int32_t>(3 * t), static_cast<std::int32_t>(3 * t + 1),
+                                            static_cast<std::int32_t>(3 * t + 2)}
+              : triangles[t];
     double energy;
     if constexpr (damped) {
       const double px[3] = {x[n[0]], x[n[1]], x[n[2]]}, py[3] = {y[n[0]], y[n[1]], y[n[2]]};
@@ -52,6 +57,50 @@ double Solver::triangle_loop(bool energy_step, double& damping_power) {
   return strain;
 }
 
+namespace {
+
+/// The arrays of the joint fast pass.
+struct JointArrays {
+  const double* __restrict x;
+  const double* __restrict y;
+  const std::array<std::int32_t, 4>* __restrict nodes;
+  const double* __restrict inverse_length;
+  const fracture::JointStrength* __restrict strength;
+  const std::uint8_t* __restrict damaged;
+  const std::uint8_t* __restrict broken;
+  double* __restrict slot_fx;  ///< corner k of joint j at k·stride + j
+  double* __restrict slot_fy;
+  std::uint8_t* __restrict slow;
+  std::size_t stride;
+};
+
+/// Penalty forces of joints [begin, end) as if intact and below their peaks; flags in `slow` those
+/// that need the full law, and returns the stored energy of the others. With `uniform`, every
+/// joint has the first joint's strength (a broadcast instead of three gathers).
+template <bool uniform>
+double joint_fast_pass(const JointArrays& a, const fracture::CohesiveConstants& constants, std::int64_t begin,
+                       std::int64_t end) {
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  double* __restrict slot_fx = a.slot_fx;
+  double* __restrict slot_fy = a.slot_fy;
+  std::uint8_t* __restrict slow = a.slow;
+  const fracture::JointStrength first = a.strength[0];
+  double stored = 0.0;
+#pragma omp simd reduction(+ : stored)
+  for (std::int64_t j = begin; j < end; ++j) {
+    double energy;
+    const bool elastic = fracture::elastic_joint_forces(x, y, a.nodes[j], a.inverse_length[j], uniform ? first : a.strength[j],
+                                                        constants, slot_fx + j, slot_fy + j, a.stride, energy);
+    const bool fast = elastic & !(a.damaged[j] | a.broken[j]);
+    slow[j] = !fast;
+    stored += fast ? energy : 0.0;
+  }
+  return stored;
+}
+
+}  // namespace
+
 double Solver::joint_loop(std::int64_t step, double time) {
   const double* __restrict x = nodes_.x.data();
   const double* __restrict y = nodes_.y.data();
@@ -60,12 +109,10 @@ double Solver::joint_loop(std::int64_t step, double time) {
   // Joint slots are corner-major (corner k of joint j at k·J + j), so the fast pass stores contiguously.
   double* __restrict slot_fx = slot_fx_.data() + 3 * triangles_.size();
   double* __restrict slot_fy = slot_fy_.data() + 3 * triangles_.size();
-  const auto* __restrict joint_nodes = joints_.nodes.data();
-  const double* __restrict inverse_length = joints_.inverse_length.data();
-  const auto* __restrict strength = joints_.strength.data();
-  const std::uint8_t* __restrict damaged = joints_.damaged.data();
   const std::uint8_t* __restrict broken = joints_.broken.data();
-  std::uint8_t* __restrict slow = joint_slow_.data();
+  const std::uint8_t* __restrict slow = joint_slow_.data();
+  const JointArrays arrays{x, y, joints_.nodes.data(), joints_.inverse_length.data(), joints_.strength.data(),
+                           joints_.damaged.data(), broken, slot_fx, slot_fy, joint_slow_.data(), stride};
   const fracture::CohesiveConstants constants = joints_.constants;
   double dissipated = 0.0, stored = 0.0;
   std::vector<std::int32_t> newly_broken;
@@ -75,21 +122,15 @@ double Solver::joint_loop(std::int64_t step, double time) {
     const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
     const std::int64_t begin = joint_count * thread / threads, end = joint_count * (thread + 1) / threads;
     // Fast pass, vectorised: penalty forces of every joint as if intact and below its peaks.
-    double fast_stored = 0.0;
-#pragma omp simd reduction(+ : fast_stored)
-    for (std::int64_t j = begin; j < end; ++j) {
-      double energy;
-      const bool elastic = fracture::elastic_joint_forces(x, y, joint_nodes[j], inverse_length[j], strength[j], constants,
-                                                          slot_fx + j, slot_fy + j, stride, energy);
-      const bool fast = elastic & !(damaged[j] | broken[j]);
-      slow[j] = !fast;
-      fast_stored += fast ? energy : 0.0;
-    }
-    stored += fast_stored;
+    stored += uniform_joint_strength_ ? joint_fast_pass<true>(arrays, constants, begin, end)
+                                      : joint_fast_pass<false>(arrays, constants, begin, end);
     // Slow pass: broken joints carry nothing; damaged ones and those past a peak go through the full law.
+    // memchr skips the (usually long) runs of fast joints many bytes at a time.
     std::vector<std::int32_t> local_broken;
     for (std::int64_t j = begin; j < end; ++j) {
-      if (!slow[j]) continue;
+      const void* next = std::memchr(slow + j, 1, static_cast<std::size_t>(end - j));
+      if (!next) break;
+      j = static_cast<const std::uint8_t*>(next) - slow;
       if (!broken[j]) {
         const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
         dissipated += r.dissipated;
@@ -195,7 +236,9 @@ bool Solver::integrate_nodes(double dt, bool with_contact) {
       arguments);
 }
 
-template double Solver::triangle_loop<true>(bool, double&);
-template double Solver::triangle_loop<false>(bool, double&);
+template double Solver::triangle_loop<true, true>(bool, double&);
+template double Solver::triangle_loop<true, false>(bool, double&);
+template double Solver::triangle_loop<false, true>(bool, double&);
+template double Solver::triangle_loop<false, false>(bool, double&);
 
 }  // namespace brisance::fdem

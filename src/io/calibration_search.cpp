@@ -64,30 +64,41 @@ CalibrationTargets parse_calibration_targets(const std::string& text) {
 
 CalibrationTargets seed_001_results() { return {17.1e9, 0.17, 122e6, 8.9e6}; }
 
-// Why the fixed-point iteration converges, and where it does not. Each update is a Newton step
-// that assumes its macroscopic property is proportional to one micro-parameter (an identity
-// Jacobian in logarithms); it converges where that holds, at a rate set by the neglected slopes.
+// Why the iteration converges. Each update is a Newton step in logarithms with slopes measured
+// once (below) or exact by similarity.
 //  * E_measured = E·g(p/E, mesh): the joints add a compliance ∝ h/p in series with the elements'
 //    h/E, so with the penalties scaled along with E (p/E fixed) E_measured/E is a constant
 //    (0.945 for seed 001's mesh and penalties) and E ← E·E*/E_m is exact in one step; ν barely
 //    enters (it shifts E by the (1−ν²) conversion).
 //  * ν_measured ≈ ν + offset, the offset (the joints' compliance, −0.007 here) independent of ν
 //    to first order, so ν ← ν + (ν* − ν_m) is a Newton step with unit slope.
-//  * UCS ∝ c nearly: the sample fails along shear bands of joints of strength c + σ_n tan φ;
-//    measured d ln UCS / d ln c ≈ 0.8 at h = 2.5 mm, with little dependence on f_t, so the error
-//    contracts by about a fifth per step. Measured: E and ν within 0.1 % after one update, the
-//    UCS within 1.4 % after three.
-//  * BTS ∝ f_t does NOT hold for seed 001's parameters. Measured at 0.5 m/s (f_t 4 → 8 MPa, c 15
-//    → 25 MPa): d ln BTS / d ln f_t ≈ 0 at h = 1.5 mm and 0.17 at h = 1 mm, d ln BTS / d ln c ≈ 0.35
-//    and 0.41, and G_I 200 → 50 J/m² lowers the BTS by 13–19 %. With l_ch = E G_I / f_t² = 100 mm,
-//    twice the diameter, the cohesive zone cannot localise before the peak, and the inclined
-//    joints of the diametral path fail in shear or mixed mode under σ_yy = −3 σ_xx; the peak is
-//    then set by c and G_I as much as by f_t. The ratio update f_t ← f_t·BTS*/BTS_m therefore
-//    converges only when the BTS is already near its target (as it is for seed 001: within 2 %),
-//    and otherwise drifts f_t without moving the BTS. A secant (Broyden) update of the (f_t, c)
-//    pair was tried and amplified the few-per-cent mesh noise of the BTS into factor-of-two
-//    jumps, because the pair's Jacobian is nearly singular. The iteration stops at the tolerance
-//    or after the given number of runs, and the caller keeps the best tested parameters.
+//  * Strengths: scaling f_t and c by s and both fracture energies by s² (so that every softening
+//    length, and the displacement at any stress, scale by s) maps a quasi-static test onto itself
+//    with all stresses times s: UCS and BTS are exactly proportional to s at fixed E, p and
+//    brittleness E·G_I/f_t². The second control is r = c/f_t at fixed f_t and G, with measured
+//    slopes d ln UCS/d ln r ≈ 0.8 (the sample fails along shear bands of strength c + σ_n tan φ)
+//    and d ln BTS/d ln r ≈ 0.4 (seed 001's rock, 0.5 m/s, h = 1–2.5 mm: the disc's diametral path
+//    fails in shear or mixed mode, and d ln BTS/d ln f_t at fixed c is only 0–0.17, so updating
+//    f_t alone cannot move the BTS; a secant update of (f_t, c) amplified the few-per-cent mesh
+//    noise of the BTS into factor-of-two jumps, because that pair's Jacobian is nearly singular).
+//    In (ln s, ln r) the Jacobian [[1, 0.8], [1, 0.4]] is well conditioned. With one strength
+//    target only, s alone is updated, exactly. The iteration stops at the tolerance or after the
+//    given number of runs, and the caller keeps the best tested parameters.
+namespace {
+
+constexpr double ucs_slope_on_ratio = 0.8;  ///< d ln UCS / d ln (c/f_t), measured
+constexpr double bts_slope_on_ratio = 0.4;  ///< d ln BTS / d ln (c/f_t), measured
+
+/// Applies the strength updates: f_t and c times `scale`, G_I and G_II times scale², then c times `ratio`.
+void scale_strengths(fracture::FractureParameters& fracture, double scale, double ratio) {
+  fracture.strength.tensile_strength *= scale;
+  fracture.strength.cohesion *= scale * ratio;
+  fracture.constants.fracture_energy_mode_i *= scale * scale;
+  fracture.constants.fracture_energy_mode_ii *= scale * scale;
+}
+
+}  // namespace
+
 std::vector<CalibrationIteration> calibrate(const Scenario& scenario, const LabTestOptions& options,
                                             const CalibrationTargets& targets, LabTestSelection tests, int iterations,
                                             double tolerance, const std::function<void(int, const CalibrationIteration&)>& each) {
@@ -122,8 +133,17 @@ std::vector<CalibrationIteration> calibrate(const Scenario& scenario, const LabT
       if (!std::isfinite(r.uniaxial->poisson_ratio)) usable(r.uniaxial->poisson_ratio, "Poisson's ratio");
       current.rock.poisson_ratio = std::clamp(current.rock.poisson_ratio + (*targets.poisson_ratio - r.uniaxial->poisson_ratio), 0.0, 0.45);
     }
-    if (targets.bts) current.fracture->strength.tensile_strength *= *targets.bts / usable(r.brazilian->tensile_strength, "BTS");
-    if (targets.ucs) current.fracture->strength.cohesion *= *targets.ucs / usable(r.uniaxial->strength, "UCS");
+    if (targets.ucs && targets.bts) {
+      // Newton step in (ln s, ln r): Δ ln UCS = Δu + a Δw, Δ ln BTS = Δu + b Δw.
+      const double ucs_change = std::log(*targets.ucs / usable(r.uniaxial->strength, "UCS"));
+      const double bts_change = std::log(*targets.bts / usable(r.brazilian->tensile_strength, "BTS"));
+      const double ratio_change = (ucs_change - bts_change) / (ucs_slope_on_ratio - bts_slope_on_ratio);
+      scale_strengths(*current.fracture, std::exp(bts_change - bts_slope_on_ratio * ratio_change), std::exp(ratio_change));
+    } else if (targets.ucs) {
+      scale_strengths(*current.fracture, *targets.ucs / usable(r.uniaxial->strength, "UCS"), 1.0);
+    } else if (targets.bts) {
+      scale_strengths(*current.fracture, *targets.bts / usable(r.brazilian->tensile_strength, "BTS"), 1.0);
+    }
   }
   return history;
 }
