@@ -74,15 +74,19 @@ CalibrationTargets seed_001_results() { return {17.1e9, 0.17, 122e6, 8.9e6}; }
 //    to first order, so ν ← ν + (ν* − ν_m) is a Newton step with unit slope.
 //  * Strengths: scaling f_t and c by s and both fracture energies by s² (so that every softening
 //    length, and the displacement at any stress, scale by s) maps a quasi-static test onto itself
-//    with all stresses times s: UCS and BTS are exactly proportional to s at fixed E, p and
-//    brittleness E·G_I/f_t². The second control is r = c/f_t at fixed f_t and G, with measured
+//    with all stresses times s, at fixed E and p, as long as the contact geometry does not change:
+//    the UCS is close to proportional to s; the BTS has a log-slope of 1.19 (measured, s = 1.5),
+//    the excess from the disc's Hertzian contact width, √(P R/E), which does not scale with the
+//    load (tests/verification/brazilian). A unit slope is assumed. The second control is r = c/f_t at fixed f_t and G, with measured
 //    slopes d ln UCS/d ln r ≈ 0.8 (the sample fails along shear bands of strength c + σ_n tan φ)
 //    and d ln BTS/d ln r ≈ 0.4 (seed 001's rock, 0.5 m/s, h = 1–2.5 mm: the disc's diametral path
 //    fails in shear or mixed mode, and d ln BTS/d ln f_t at fixed c is only 0–0.17, so updating
 //    f_t alone cannot move the BTS; a secant update of (f_t, c) amplified the few-per-cent mesh
 //    noise of the BTS into factor-of-two jumps, because that pair's Jacobian is nearly singular).
 //    In (ln s, ln r) the Jacobian [[1, 0.8], [1, 0.4]] is well conditioned. With one strength
-//    target only, s alone is updated, exactly. The iteration stops at the tolerance or after the
+//    target only, s alone is updated. Measured: from seed 001's parameters to targets E 15 GPa,
+//    ν 0.2, UCS 100 MPa, BTS 7 MPa (h = 2.5 mm, 0.5 m/s), worst deviation 28 %, 6.5 %, 0.9 % in
+//    three runs. The iteration stops at the tolerance or after the
 //    given number of runs, and the caller keeps the best tested parameters.
 namespace {
 

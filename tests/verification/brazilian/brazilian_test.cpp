@@ -166,5 +166,35 @@ TEST(LabTests, BrazilianSplitsAtSeed001Strength) {
   EXPECT_GT(result.breaks.total(), 5);
 }
 
+// The calibration search (io/calibration_search.cpp) relies on near-similarity: scaling f_t and c
+// by s and both fracture energies by s² scales every stress of a quasi-static test whose contact
+// geometry does not change by s. The disc's contact with the flat platens does change: its width
+// grows like √(P R / E) (Hertz), not like P, which spreads the load relatively more in the
+// stronger disc. Measured at h = 2.5 mm, s = 1.5: BTS × 1.62 at 0.5 m/s and × 1.68 at 0.1 m/s
+// (so not a rate effect), × 1.78 with a ten times stiffer contact penalty (a more Hertzian
+// contact). The search's Newton step assumes a log-slope of 1 and contracts the error by
+// |1 − slope| per iteration; the test requires the slope in [0.8, 1.4], where that factor is at
+// most 0.4 (measured 1.19: 0.19).
+TEST(LabTests, BrazilianStrengthNearlyScalesWithStrengthsAndSquaredEnergies) {
+  const io::Scenario base = io::parse_scenario(seed_001_toml, "seed001.toml");
+  io::Scenario scaled = base;
+  constexpr double scale = 1.5;
+  scaled.fracture->strength.tensile_strength *= scale;
+  scaled.fracture->strength.cohesion *= scale;
+  scaled.fracture->constants.fracture_energy_mode_i *= scale * scale;
+  scaled.fracture->constants.fracture_energy_mode_ii *= scale * scale;
+  io::LabTestOptions options;
+  options.element_size = 2.5e-3;
+  options.loading_speed = 0.5;
+  const double ratio = io::run_brazilian_test(scaled, options).tensile_strength /
+                       io::run_brazilian_test(base, options).tensile_strength;
+  const double slope = std::log(ratio) / std::log(scale);
+  RecordProperty("bts_log_slope", std::to_string(slope));
+  std::printf("BTS ratio for strengths x %.2g and energies x %.3g: %.4f (log-slope %.3f)\n", scale, scale * scale, ratio,
+              slope);
+  EXPECT_GT(slope, 0.8);
+  EXPECT_LT(slope, 1.4);
+}
+
 }  // namespace
 }  // namespace brisance::verification
