@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 find_package(benchmark REQUIRED)
-add_executable(brisance_bench solver_bench.cpp)
+add_executable(brisance_bench solver_bench.cpp contact_bench.cpp)
 target_link_libraries(brisance_bench PRIVATE brisance_fdem benchmark::benchmark)
 if(BRISANCE_BUILD_TESTS)
   # Smoke test: each plate benchmark runs briefly so the benchmark cannot rot; timings never fail CI.

@@ -80,14 +80,17 @@ inline std::array<double, 2> edge_potential_integrals(const std::array<double, 3
     for (int k = 1; k < 3; ++k) value = std::min(value, start_value[k] + (end_value[k] - start_value[k]) * u);
     return value;
   };
+  // φ is linear on each piece, so its midpoint value is the mean of the ends: Simpson needs only
+  // the breakpoint values, each shared by two pieces.
   double integral_start = 0.0, integral_end = 0.0;
   double u0 = breaks[0], phi0 = potential(u0);
   for (int piece = 1; piece < count; ++piece) {
     const double u1 = breaks[piece], middle = 0.5 * (u0 + u1);
-    const double phi1 = potential(u1), phi_middle = potential(middle);
+    const double phi1 = potential(u1), phi_middle = 0.5 * (phi0 + phi1);
     const double weight = (u1 - u0) / 6.0;
-    integral_end += weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
-    integral_start += weight * (phi0 * (1.0 - u0) + 4.0 * phi_middle * (1.0 - middle) + phi1 * (1.0 - u1));
+    const double moment_u = weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
+    integral_end += moment_u;
+    integral_start += weight * (phi0 + 4.0 * phi_middle + phi1) - moment_u;
     u0 = u1;
     phi0 = phi1;
   }
@@ -132,10 +135,12 @@ inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCo
     const int next = (k + 1) % 3;
     if (!any_positive[next] || !any_negative[k]) continue;  // entirely outside S_k (up to a null set)
     const Point ta = target[k], tb = target[next];
-    SmallPolygon piece = overlap;
-    if (any_negative[next]) piece = clip_left(piece, tb, centroid - tb);
-    if (any_positive[k]) piece = clip_left(piece, centroid, ta - centroid);
-    const AreaMoment moments = area_moment(piece);
+    // Clip only where a line cuts the overlap, without copying it otherwise.
+    SmallPolygon first_cut, second_cut;
+    const SmallPolygon* piece = &overlap;
+    if (any_negative[next]) first_cut = clip_left(*piece, tb, centroid - tb), piece = &first_cut;
+    if (any_positive[k]) second_cut = clip_left(*piece, centroid, ta - centroid), piece = &second_cut;
+    const AreaMoment moments = area_moment(*piece);
     if (!(moments.area > 0.0)) continue;
     terms.overlap_area += moments.area;
     terms.overlap_moment += moments.moment;
