@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// The interface between the rock and a detonation-gas model: what the model sees of the rock
+/// each step (hole and crack volumes), and what it returns (the pressure on each hole wall and on
+/// the faces of each broken joint). Models: ConstantFrontGas (seed 001, gas/constant_front_gas.hpp);
+/// the porous-flow model of seed 000 is to slot in behind the same interface.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace brisance::gas {
+
+/// The fixed topology the gas can flow through: each joint's two mesh vertices (the vertices of
+/// the shared-node mesh before splitting, so that cracks meeting at a vertex connect) and its
+/// length, and each hole's wall vertices.
+struct CrackTopology {
+  std::int32_t vertex_count = 0;
+  std::vector<std::array<std::int32_t, 2>> joint_vertices;  ///< per joint
+  std::vector<double> joint_length;                          ///< per joint, reference [m]
+  std::vector<std::vector<std::int32_t>> hole_vertices;      ///< per hole, its wall vertices
+};
+
+/// The rock's state as the gas sees it at one instant, per unit thickness.
+struct GasGeometry {
+  std::span<const double> hole_volume;          ///< current cross-section area of each hole [m²]
+  std::span<const double> joint_volume;         ///< opened area between each joint's faces, ≥ 0 [m²]
+  std::span<const std::uint8_t> joint_broken;   ///< 1 for a broken joint (a crack the gas may enter)
+};
+
+/// A detonation-gas model. update() is called once per step; the pressures hold until the next call.
+class GasModel {
+public:
+  virtual ~GasModel() = default;
+  /// Advances the gas to `time` [s] given the current geometry.
+  virtual void update(const GasGeometry& geometry, double time) = 0;
+  /// Gas pressure on each hole's wall [Pa] (0 where there is no gas).
+  virtual std::span<const double> hole_pressure() const = 0;
+  /// Gas pressure on the two faces of each joint [Pa] (0 where the gas has not arrived).
+  virtual std::span<const double> joint_pressure() const = 0;
+};
+
+}  // namespace brisance::gas
