@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Fracture-reach metrics of a blast (seed 001 sections 4.1.1 and 4.2), measured on the broken
+/// joints in the reference configuration (where the cracks lie in the undeformed rock).
+///
+///  * The main cracks of a hole: the broken joints connected to its wall through broken joints
+///    (cracks meeting at a mesh vertex connect). This keeps the crushed zone and the radial cracks
+///    that grow out of it, and leaves out isolated cracks (spalling at a free surface, damage
+///    near a boundary) that seed 001's reach does not count.
+///  * Equivalent fracturing radius: r = √(A/π), A the area of the convex hull of the main
+///    cracks' end points and the hole wall (seed 001: "connecting the main crack tips results in
+///    a closed convex polygon"); a hole without cracks has its own radius.
+///  * Directional reach along ±x, ±y: the largest distance from the hole centre of a main-crack
+///    point within ±45° of the direction (at least the hole radius).
+///  * Crushed-zone radius: the outer radius of the rings around the hole, one wall-element size
+///    wide each, from the wall outwards, in which at least half of the joint length is broken.
+///  * Damage depth from a free surface (seed 001 section 4.2: "the furthest distance of crack
+///    propagation in the direction vertical to the free surface"): the largest distance from the
+///    surface of a point of a crack connected to a hole or to the surface.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace brisance::analysis {
+
+/// The joints as segments between mesh vertices, in the reference configuration.
+struct JointLayout {
+  std::int32_t vertex_count = 0;
+  std::vector<std::array<std::int32_t, 2>> vertices;  ///< per joint: its two mesh vertices
+  std::vector<std::array<double, 4>> segment;         ///< per joint: x₀, y₀, x₁, y₁ [m]
+};
+
+/// A circular hole: centre and radius [m], and the mesh vertices of its wall.
+struct HoleOutline {
+  double centre_x = 0.0, centre_y = 0.0, radius = 0.0;
+  std::vector<std::int32_t> wall_vertices;
+};
+
+/// A free surface: its boundary edges as segments [m] and its mesh vertices.
+struct SurfaceOutline {
+  std::vector<std::array<double, 4>> edges;
+  std::vector<std::int32_t> vertices;
+};
+
+/// Reach metrics of one hole [m].
+struct HoleReach {
+  double equivalent_radius = 0.0;
+  double reach_plus_x = 0.0, reach_minus_x = 0.0, reach_plus_y = 0.0, reach_minus_y = 0.0;
+  double crushed_radius = 0.0;
+  std::int64_t main_cracks = 0;   ///< broken joints connected to the wall
+  double main_crack_length = 0.0; ///< their total length [m]
+};
+
+/// Reach of each hole, from the joints' broken flags.
+std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std::uint8_t> broken,
+                                  std::span<const HoleOutline> holes);
+
+/// Damage depth [m] below each free surface: cracks connected to any hole or to that surface count.
+std::vector<double> damage_depth(const JointLayout& joints, std::span<const std::uint8_t> broken,
+                                 std::span<const HoleOutline> holes, std::span<const SurfaceOutline> surfaces);
+
+}  // namespace brisance::analysis

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Fracture-reach metrics on a polar layout of joints around a hole, against the closed forms of
+// the crack patterns drawn on it: four radial cracks (equivalent radius R √(2/π), the hull being
+// a square of half-diagonal R; reach R each way), a broken ring zone (crushed radius), isolated
+// cracks (ignored), and the damage depth below a free surface.
+#include "analysis/fracture_reach.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace brisance::analysis {
+namespace {
+
+constexpr double hole_radius = 0.05, ring_width = 0.01;
+constexpr int angles = 16, rings = 40;
+
+/// Vertices on rings r_i = a + iΔ (i = 0 the wall) at 16 angles; radial joints between rings,
+/// hoop joints on rings i ≥ 1 (the wall itself is a boundary, not a joint).
+struct PolarLayout {
+  JointLayout layout;
+  HoleOutline hole;
+  std::vector<std::uint8_t> broken;
+  static std::int32_t vertex(int ring, int angle) { return ring * angles + (angle + angles) % angles; }
+  static std::array<double, 2> position(int ring, int angle) {
+    const double r = hole_radius + ring * ring_width, theta = 2.0 * M_PI * angle / angles;
+    return {r * std::cos(theta), r * std::sin(theta)};
+  }
+  std::vector<std::int32_t> radial, hoop;  // joint index by (ring, angle), −1 none
+  PolarLayout() {
+    layout.vertex_count = (rings + 1) * angles;
+    radial.assign((rings + 1) * angles, -1);
+    hoop.assign((rings + 1) * angles, -1);
+    auto add = [&](int r0, int a0, int r1, int a1) {
+      const auto p = position(r0, a0), q = position(r1, a1);
+      layout.vertices.push_back({vertex(r0, a0), vertex(r1, a1)});
+      layout.segment.push_back({p[0], p[1], q[0], q[1]});
+      return static_cast<std::int32_t>(layout.vertices.size() - 1);
+    };
+    for (int r = 0; r < rings; ++r)
+      for (int a = 0; a < angles; ++a) radial[r * angles + a] = add(r, a, r + 1, a);
+    for (int r = 1; r <= rings; ++r)
+      for (int a = 0; a < angles; ++a) hoop[r * angles + a] = add(r, a, r, a + 1);
+    for (int a = 0; a < angles; ++a) hole.wall_vertices.push_back(vertex(0, a));
+    hole.radius = hole_radius;
+    broken.assign(layout.vertices.size(), 0);
+  }
+  /// Breaks the radial joints at `angle` out to ring `last`.
+  void radial_crack(int angle, int first, int last) {
+    for (int r = first; r < last; ++r) broken[radial[r * angles + angle]] = 1;
+  }
+};
+
+TEST(FractureReach, FourRadialCracks) {
+  PolarLayout p;
+  constexpr int length = 20;  // rings: R = a + 20Δ = 0.25 m
+  for (const int angle : {0, 4, 8, 12}) p.radial_crack(angle, 0, length);
+  p.radial_crack(2, 30, 38);  // isolated, farther out: not a main crack
+  const std::vector<HoleReach> reach = hole_reach(p.layout, p.broken, std::span(&p.hole, 1));
+  const double outer = hole_radius + length * ring_width;
+  EXPECT_NEAR(reach[0].equivalent_radius, outer * std::sqrt(2.0 / M_PI), 1e-12);
+  for (const double r : {reach[0].reach_plus_x, reach[0].reach_minus_x, reach[0].reach_plus_y, reach[0].reach_minus_y})
+    EXPECT_NEAR(r, outer, 1e-12);
+  EXPECT_EQ(reach[0].main_cracks, 4 * length);
+  EXPECT_NEAR(reach[0].main_crack_length, 4 * length * ring_width, 1e-12);
+  EXPECT_NEAR(reach[0].crushed_radius, hole_radius, 1e-12) << "four cracks in sixteen directions crush nothing";
+}
+
+TEST(FractureReach, NoCracksMeasureTheHole) {
+  PolarLayout p;
+  const std::vector<HoleReach> reach = hole_reach(p.layout, p.broken, std::span(&p.hole, 1));
+  // The 64-gon of the hole has area 32 sin(2π/64) a².
+  EXPECT_NEAR(reach[0].equivalent_radius, hole_radius * std::sqrt(32.0 * std::sin(2.0 * M_PI / 64.0) / M_PI), 1e-12);
+  EXPECT_EQ(reach[0].main_cracks, 0);
+  EXPECT_EQ(reach[0].crushed_radius, hole_radius);
+}
+
+TEST(FractureReach, CrushedZoneIsTheBrokenRings) {
+  PolarLayout p;
+  // Every joint out to ring 3 broken: rings [a, a + 3Δ) are crushed; one crack runs on to ring 10.
+  for (int a = 0; a < angles; ++a) {
+    p.radial_crack(a, 0, 3);
+    for (int r = 1; r <= 3; ++r) p.broken[p.hoop[r * angles + a]] = 1;
+  }
+  p.radial_crack(0, 3, 10);
+  const std::vector<HoleReach> reach = hole_reach(p.layout, p.broken, std::span(&p.hole, 1));
+  EXPECT_NEAR(reach[0].crushed_radius, hole_radius + 3 * ring_width, 1e-12);
+  EXPECT_NEAR(reach[0].reach_plus_x, hole_radius + 10 * ring_width, 1e-12);
+  EXPECT_NEAR(reach[0].reach_minus_x, hole_radius + 3 * ring_width, 1e-12);
+}
+
+TEST(FractureReach, DamageDepthBelowAFreeSurface) {
+  PolarLayout p;
+  // A free surface along y = 0.4 m over the width; the layout's outer ring touches it at the top.
+  SurfaceOutline surface;
+  surface.edges = {{-1.0, 0.4, 1.0, 0.4}};
+  const double top = hole_radius + rings * ring_width;  // 0.45 m: ring 35 lies at 0.40 m
+  ASSERT_GT(top, 0.4);
+  surface.vertices = {PolarLayout::vertex(35, 4)};  // the vertex at (0, 0.40)
+  p.radial_crack(12, 0, 15);  // downwards from the hole to r = 0.20 m: depth 0.60 m
+  p.radial_crack(4, 30, 35);  // a spall crack from the surface down to r = 0.35 m: depth 0.05 m
+  p.radial_crack(8, 20, 30);  // isolated: not counted
+  const std::vector<double> depth = damage_depth(p.layout, p.broken, std::span(&p.hole, 1), std::span(&surface, 1));
+  EXPECT_NEAR(depth[0], 0.4 + hole_radius + 15 * ring_width, 1e-12);
+  // Without the hole's crack only the spall counts.
+  for (int r = 0; r < 15; ++r) p.broken[p.radial[r * angles + 12]] = 0;
+  EXPECT_NEAR(damage_depth(p.layout, p.broken, std::span(&p.hole, 1), std::span(&surface, 1))[0],
+              0.4 - (hole_radius + 30 * ring_width), 1e-12);
+}
+
+TEST(FractureReach, RejectsMismatchedFlags) {
+  PolarLayout p;
+  p.broken.pop_back();
+  EXPECT_THROW(hole_reach(p.layout, p.broken, std::span(&p.hole, 1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace brisance::analysis
