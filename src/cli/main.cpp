@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// The `brisance` command: run, check and mesh scenarios; calibrate their rock on numerical
-/// laboratory tests; list the scenario parameters.
+/// laboratory tests; run parameter studies; list the scenario parameters.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +13,7 @@
 #include "io/calibration.hpp"
 #include "io/scenario.hpp"
 #include "io/simulation.hpp"
+#include "io/study.hpp"
 
 namespace {
 
@@ -148,6 +149,14 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   calibrate_command->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
+  std::string study_file;
+  auto* study_command = app.add_subcommand(
+      "study", "run the variants of a base scenario (a study file: [study] base, metrics, [[study.vary]] axes, "
+               "[study.ratio]) in parallel; writes study.csv, study.md, plots and ratios such as seed 001's PIF");
+  study_command->add_option("study", study_file, "study file (.toml)")->required();
+  study_command->add_option("-o,--output", output_folder, "output folder (default: results/<study name>/)");
+  study_command->add_option("--threads", threads, "cores shared among the runs (default: all)")->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -163,6 +172,17 @@ int main(int argc, char** argv) {
     if (app.get_subcommands().empty()) {
       std::cout << app.help();
       return code(ExitCode::bad_input);
+    }
+    if (*study_command) {
+      const brisance::io::Study study = brisance::io::load_study(study_file);
+      brisance::io::StudyOptions options;
+      options.output_folder = output_folder.empty() ? std::filesystem::path("results") / study.name : std::filesystem::path(output_folder);
+      options.executable = std::filesystem::read_symlink("/proc/self/exe");
+      options.cores = threads;
+      const int failed = brisance::io::run_study(study, options);
+      fmt::print("study written to {} ({} of {} runs failed)\n", options.output_folder.string(), failed,
+                 brisance::io::study_runs(study).size());
+      return failed == 0 ? 0 : code(ExitCode::failure);
     }
     const brisance::io::Scenario scenario = brisance::io::load_scenario(scenario_file, overrides);
     if (*check) {

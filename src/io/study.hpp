@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Parameter studies: the variants of a base scenario (a full factorial over `--set`-style
+/// overrides), run as separate `brisance run` processes in parallel where cores allow, then
+/// tabulated (study.csv, study.md), plotted (one PNG per metric) and, for paired variants, put
+/// in ratio (e.g. seed 001's pneumatic increase factor, PIF = reach with gas / reach without).
+///
+/// A study file (TOML):
+///
+///     [study]
+///     name = "pif"                     # optional, the file's stem by default
+///     base = "single_hole.toml"        # relative to the study file
+///     metrics = ["holes.hole.equivalent_radius", "fracture.crack_length"]  # summary.json paths
+///     parallel = 2                     # optional: runs at a time (default: one per core)
+///
+///     [[study.vary]]                   # one axis; several make a full factorial
+///     name = "stress"
+///     keys = ["in_situ.horizontal", "in_situ.vertical"]  # each key gets the value
+///     values = ["10 MPa", "30 MPa", "50 MPa"]
+///
+///     [[study.vary]]
+///     name = "gas"
+///     keys = ["holes.hole.liner"]
+///     values = [false, true]
+///     labels = ["with gas", "without gas"]   # optional, for tables and legends
+///
+///     [study.ratio]                    # optional
+///     name = "PIF"
+///     vary = "gas"
+///     numerator = "with gas"           # a label (or value) of that axis
+///     denominator = "without gas"
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace brisance::io {
+
+/// One axis of a study: the keys it sets and the values it takes (as TOML value text).
+struct StudyAxis {
+  std::string name;
+  std::vector<std::string> keys;
+  std::vector<std::string> values;  ///< TOML text, e.g. "\"10 MPa\"", "true", "0.5"
+  std::vector<std::string> labels;  ///< one per value
+};
+
+/// The ratio of a metric between two values of one axis, for every combination of the others.
+struct StudyRatio {
+  std::string name;
+  std::size_t axis = 0;
+  std::size_t numerator = 0, denominator = 0;  ///< value indices on that axis
+};
+
+/// A study as read from its file.
+struct Study {
+  std::string name;
+  std::filesystem::path base;  ///< base scenario (absolute or relative to the working directory)
+  std::vector<StudyAxis> axes;
+  std::vector<std::string> metrics;
+  std::vector<StudyRatio> ratios;
+  int parallel = 0;  ///< runs at a time; 0 = one per core
+};
+
+/// Reads a study file; InputError (exit 2) naming the file, line and key on bad input.
+Study load_study(const std::filesystem::path& file);
+
+/// One variant: its folder name, its value index on each axis, and its overrides.
+struct StudyRun {
+  std::string name;
+  std::vector<std::size_t> index;
+  std::vector<std::string> overrides;  ///< "key=value"
+};
+
+/// The variants of a study, the first axis varying slowest.
+std::vector<StudyRun> study_runs(const Study& study);
+
+/// How a study is run.
+struct StudyOptions {
+  std::filesystem::path output_folder;  ///< runs/<variant>/ and the tables and plots
+  std::filesystem::path executable;     ///< the brisance binary to run each variant with
+  int cores = 0;                        ///< cores to share among the runs; 0 = all
+};
+
+/// Runs every variant (skipping none), then writes study.csv, study.md, one <metric>.png per
+/// metric, and <ratio>.csv when ratios are asked for. Returns the number of failed runs; a failed
+/// run keeps its outputs and log and shows as failed in the tables.
+int run_study(const Study& study, const StudyOptions& options);
+
+}  // namespace brisance::io

@@ -1,0 +1,142 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""End-to-end tests of `brisance study`: a 2 x 2 study of a tiny jointed blast runs, tabulates its
+metrics and ratios, plots them, and gives the same table when run again (reproducible); bad study
+files are rejected with the file, line and key (exit 2).
+
+Usage: /usr/bin/python3 tests/unit/cli/study_test.py /path/to/brisance [unittest options]
+"""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[3]
+QUICKSTART = ROOT / "examples" / "quickstart" / "scenario.toml"
+BRISANCE = None  # set from argv in __main__
+EXIT_BAD_INPUT = 2
+
+# Seed 001's joints on the quickstart's hole, coarse and short: about a second a run.
+FRACTURE = """
+[fracture]
+tensile_strength = "6 MPa"
+cohesion = "19 MPa"
+friction_angle = 40
+fracture_energy_mode_i = "200 J/m2"
+fracture_energy_mode_ii = "600 J/m2"
+joint_normal_penalty = "540 GPa"
+joint_shear_penalty = "540 GPa"
+contact_penalty = "78.2 GPa"
+sliding_friction_angle = 40
+strength_variation = 0.2
+seed = 7
+"""
+
+STUDY = """
+[study]
+name = "tiny"
+base = "base.toml"
+metrics = ["fracture.crack_length", "fracture.broken_joints", "no.such.metric"]
+parallel = 2
+
+[[study.vary]]
+name = "tensile"
+keys = ["fracture.tensile_strength"]
+values = ["3 MPa", "9 MPa"]
+
+[[study.vary]]
+name = "cohesion"
+keys = ["fracture.cohesion"]
+values = ["10 MPa", "40 MPa"]
+labels = ["weak", "strong"]
+
+[study.ratio]
+name = "weakening"
+vary = "cohesion"
+numerator = "weak"
+denominator = "strong"
+"""
+
+
+def brisance(*args, cwd=None, timeout=300):
+    return subprocess.run([BRISANCE, *map(str, args)], cwd=cwd, capture_output=True, text=True, timeout=timeout)
+
+
+def read_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+class StudyTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls._tmp = tempfile.TemporaryDirectory(prefix="brisance_study_")
+        cls.tmp = Path(cls._tmp.name)
+        base = QUICKSTART.read_text()
+        base = base.replace('end_time = "0.6 ms"', 'end_time = "0.05 ms"').replace('size_max = "10 mm"', 'size_max = "40 mm"')
+        (cls.tmp / "base.toml").write_text(base + FRACTURE)
+        (cls.tmp / "study.toml").write_text(STUDY)
+        cls.first = brisance("study", "study.toml", "-o", "first", cwd=cls.tmp)
+        cls.second = brisance("study", "study.toml", "-o", "second", "--threads", "1", cwd=cls.tmp)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._tmp.cleanup()
+
+    def test_runs_and_files(self):
+        self.assertEqual(self.first.returncode, 0, self.first.stdout + self.first.stderr)
+        out = self.tmp / "first"
+        for name in ["study.csv", "study.md", "weakening.csv", "fracture_crack_length.png", "weakening.png"]:
+            self.assertTrue((out / name).is_file(), name)
+        rows = read_rows(out / "study.csv")
+        self.assertEqual(len(rows), 4)
+        self.assertEqual([r["tensile"] for r in rows], ["3 MPa", "3 MPa", "9 MPa", "9 MPa"])
+        self.assertEqual([r["cohesion"] for r in rows], ["weak", "strong", "weak", "strong"])
+        for r in rows:
+            self.assertEqual(r["exit_code"], "0")
+            self.assertGreater(float(r["fracture.broken_joints"]), 0)
+            self.assertEqual(r["no.such.metric"], "", "a metric the summary lacks stays empty")
+            # Each run's scenario as run carries its overrides.
+            as_run = (out / "runs" / r["run"] / "scenario.toml").read_text()
+            self.assertIn(r["tensile"], as_run)
+
+    def test_ratio_is_the_paired_quotient(self):
+        rows = read_rows(self.tmp / "first" / "study.csv")
+        ratios = read_rows(self.tmp / "first" / "weakening.csv")
+        self.assertEqual(len(ratios), 2)
+        for ratio in ratios:
+            weak = next(r for r in rows if r["tensile"] == ratio["tensile"] and r["cohesion"] == "weak")
+            strong = next(r for r in rows if r["tensile"] == ratio["tensile"] and r["cohesion"] == "strong")
+            expected = float(weak["fracture.crack_length"]) / float(strong["fracture.crack_length"])
+            self.assertAlmostEqual(float(ratio["weakening(fracture.crack_length)"]), expected, delta=1e-5 * expected)
+
+    def test_reproducible(self):
+        """The same study (same seed), run again with another thread split, gives the same table."""
+        self.assertEqual(self.second.returncode, 0, self.second.stdout + self.second.stderr)
+        first = read_rows(self.tmp / "first" / "study.csv")
+        second = read_rows(self.tmp / "second" / "study.csv")
+        self.assertEqual(first, second)
+
+    def test_bad_study_files(self):
+        cases = {
+            "unknown key": (STUDY.replace("parallel = 2", "paralel = 2"), "paralel"),
+            "missing base": (STUDY.replace('base = "base.toml"', 'base = "nothere.toml"'), "nothere.toml"),
+            "bad ratio value": (STUDY.replace('numerator = "weak"', 'numerator = "medium"'), "medium"),
+            "no axes": (STUDY.split("[[study.vary]]")[0], "study.vary"),
+        }
+        for name, (text, mention) in cases.items():
+            with self.subTest(name):
+                (self.tmp / "bad.toml").write_text(text)
+                result = brisance("study", "bad.toml", "-o", "bad", cwd=self.tmp)
+                self.assertEqual(result.returncode, EXIT_BAD_INPUT, result.stderr)
+                self.assertIn("bad.toml", result.stderr)
+                self.assertIn(mention, result.stderr)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2 or not os.access(sys.argv[1], os.X_OK):
+        sys.exit(f"usage: {sys.argv[0]} /path/to/brisance [unittest options]")
+    BRISANCE = os.path.abspath(sys.argv.pop(1))
+    unittest.main()
