@@ -25,7 +25,7 @@ struct UnitSymbol {
 constexpr double degree = std::numbers::pi / 180.0;
 
 // "\xC2\xB5" is MICRO SIGN (U+00B5), "\xCE\xBC" GREEK SMALL LETTER MU (U+03BC), "\xC2\xB0" DEGREE SIGN.
-constexpr std::array<UnitSymbol, 35> unit_symbols{{
+constexpr std::array<UnitSymbol, 38> unit_symbols{{
     {"m", Dimension::length, 1.0, true},
     {"mm", Dimension::length, 1e-3, true},
     {"cm", Dimension::length, 1e-2, true},
@@ -61,6 +61,9 @@ constexpr std::array<UnitSymbol, 35> unit_symbols{{
     {"kHz", Dimension::frequency, 1e3, true},
     {"1/s", Dimension::frequency, 1.0, true},
     {"t/m^3", Dimension::density, 1e3, false},
+    {"Pa/m", Dimension::stress_gradient, 1.0, true},
+    {"kPa/m", Dimension::stress_gradient, 1e3, true},
+    {"MPa/m", Dimension::stress_gradient, 1e6, true},
 }};
 
 /// Removes leading and trailing blanks.
@@ -124,6 +127,7 @@ std::string_view si_unit(Dimension dimension) {
     case Dimension::angle: return "rad";
     case Dimension::energy_per_area: return "J/m^2";
     case Dimension::frequency: return "1/s";
+    case Dimension::stress_gradient: return "Pa/m";
   }
   return "?";
 }
@@ -139,6 +143,7 @@ std::string_view dimension_name(Dimension dimension) {
     case Dimension::angle: return "angle";
     case Dimension::energy_per_area: return "energy per area";
     case Dimension::frequency: return "frequency";
+    case Dimension::stress_gradient: return "stress gradient";
   }
   return "?";
 }
@@ -154,6 +159,7 @@ std::string_view quantity_example(Dimension dimension) {
     case Dimension::angle: return "40 deg";
     case Dimension::energy_per_area: return "50 J/m2";
     case Dimension::frequency: return "10 kHz";
+    case Dimension::stress_gradient: return "27 kPa/m";
   }
   return "?";
 }

@@ -213,6 +213,7 @@ void Solver::build_boundary_conditions() {
 void Solver::apply_external_loads() {
   std::fill(load_fx_.begin(), load_fx_.end(), 0.0);
   std::fill(load_fy_.begin(), load_fy_.end(), 0.0);
+  if (relaxing_) return;  // the holes stay unloaded while the in-situ stress settles
   for (std::size_t l = 0; l < setup_.loads.size(); ++l) {
     const PressureLoad& load = setup_.loads[l];
     const double pressure = explosive::evaluate(load.history, time_ - load.start_time);
@@ -247,7 +248,11 @@ void Solver::step() {
     saved_vx_[loaded + i] = nodes_.vx[dashpots_[i].node];
     saved_vy_[loaded + i] = nodes_.vy[dashpots_[i].node];
   }
-  if (energy_step) {
+  for (std::size_t i = 0; i < static_forces_.size(); ++i) {
+    static_saved_vx_[i] = nodes_.vx[static_forces_[i].node];
+    static_saved_vy_[i] = nodes_.vy[static_forces_[i].node];
+  }
+  if (energy_step || relaxing_) {
     previous_vx_ = nodes_.vx;
     previous_vy_ = nodes_.vy;
   }
@@ -295,6 +300,14 @@ void Solver::step() {
     const std::int32_t node = loaded_nodes_[i];
     set_velocity(node, vx[node] + dt * load_fx_[i] * inverse_mass[node], vy[node] + dt * load_fy_[i] * inverse_mass[node]);
   }
+  const double scale = static_force_scale_;
+  for (const StaticNodalForce& force : static_forces_) {
+    const std::int32_t node = force.node;
+    set_velocity(node, vx[node] + dt * scale * force.fx * inverse_mass[node], vy[node] + dt * scale * force.fy * inverse_mass[node]);
+  }
+  // Relaxation damping acts on the explicit velocity of all the forces above, so that v = 0 exactly
+  // where they balance; it dissipates like element damping (damping_power is minus that rate).
+  if (relaxing_ && mass_damping_rate_ > 0.0) damping_power -= apply_mass_damping(dt) / dt;
   for (std::size_t i = 0; i < dashpots_.size(); ++i) {
     // (M/Δt + C/2) v⁺ = (M/Δt − C/2) v⁻ + f, with M/Δt (v_explicit − v⁻) = f already in vx.
     const DashpotNode& d = dashpots_[i];
@@ -335,6 +348,11 @@ void Solver::step() {
     const std::int32_t node = loaded_nodes_[i];
     work_before += load_fx_[i] * saved_vx_[i] + load_fy_[i] * saved_vy_[i];
     work_after += load_fx_[i] * vx[node] + load_fy_[i] * vy[node];
+  }
+  for (std::size_t i = 0; i < static_forces_.size(); ++i) {
+    const StaticNodalForce& force = static_forces_[i];
+    work_before += scale * (force.fx * static_saved_vx_[i] + force.fy * static_saved_vy_[i]);
+    work_after += scale * (force.fx * vx[force.node] + force.fy * vy[force.node]);
   }
   for (std::size_t i = 0; i < dashpots_.size(); ++i) {
     const DashpotNode& d = dashpots_[i];

@@ -59,6 +59,13 @@ struct DashpotNode {
   double cxx, cxy, cyy;
 };
 
+/// A constant force on one node, scaled by the solver's static-force scale [N/m] (in-situ tractions
+/// and the body force that balances a stress gradient).
+struct StaticNodalForce {
+  std::int32_t node;
+  double fx, fy;
+};
+
 /// Explicit dynamics of a triangle mesh: v^{n+½} = v^{n−½} + Δt M⁻¹ f(x^n, t^n), x^{n+1} = x^n + Δt v^{n+½}
 /// (central difference, Belytschko et al. 2014, section 6.2). Dashpots are integrated
 /// semi-implicitly (centred in time), which keeps them stable at any Δt.
@@ -104,6 +111,22 @@ public:
   /// Contact energies and the number of overlapping pairs at the last step.
   const contact::ContactEnergies& contact_energies() const { return contact_forces_.energies(); }
 
+  /// Static nodal forces that stay on for the rest of the run (replacing earlier ones), each scaled by
+  /// `static_force_scale` (0 to 1 while dynamic relaxation ramps them up). Their work counts as external work.
+  void set_static_forces(std::vector<StaticNodalForce> forces);
+  void set_static_force_scale(double scale) { static_force_scale_ = scale; }
+  const std::vector<StaticNodalForce>& static_forces() const { return static_forces_; }
+  /// Starts a dynamic-relaxation phase: pressure loads are off, intact joints stay elastic (no
+  /// damage, no breaking), and every node feels the mass-proportional damping force −c m v, integrated
+  /// centred in time, v⁺ = ((1 − cΔt/2) v⁻ + Δt f/m)/(1 + cΔt/2) (Underwood 1983, "Dynamic relaxation"), with
+  /// `mass_damping_rate` c [1/s]. Its dissipation counts in Energies::damping.
+  void begin_relaxation(double mass_damping_rate);
+  /// Ends the relaxation: time and step count restart at 0, pressure loads and joints act normally.
+  void end_relaxation();
+  bool relaxing() const { return relaxing_; }
+  /// Largest nodal speed |v| at the last step [m/s].
+  double max_speed() const;
+
   /// Cauchy stress of one triangle at the current positions.
   CauchyStress triangle_stress(std::int32_t triangle) const;
   /// Cauchy stresses of all triangles (for output), in parallel.
@@ -123,6 +146,8 @@ private:
   bool integrate_nodes(double dt, bool with_contact);
   static int padded_gather_width(int count);
   void apply_external_loads();
+  /// Relaxation damping of every node: from the explicit v (in vx, vy) and v⁻; returns its dissipation [J/m].
+  double apply_mass_damping(double dt);
   [[noreturn]] void report_blow_up() const;
 
   ModelSetup setup_;
@@ -166,7 +191,12 @@ private:
   std::vector<std::vector<std::array<std::int32_t, 2>>> load_edges_;  ///< per load, edges as loaded-node indices
   std::vector<double> load_fx_, load_fy_;            ///< per loaded node, at the current step
   std::vector<double> saved_vx_, saved_vy_;          ///< v^{n−½} of loaded then dashpot nodes
-  std::vector<double> previous_vx_, previous_vy_;    ///< v^{n−½} of all nodes, on energy steps
+  std::vector<double> previous_vx_, previous_vy_;    ///< v^{n−½} of all nodes, on energy steps and while relaxing
+  std::vector<StaticNodalForce> static_forces_;
+  std::vector<double> static_saved_vx_, static_saved_vy_;  ///< v^{n−½} of the static-force nodes
+  double static_force_scale_ = 1.0;
+  bool relaxing_ = false;
+  double mass_damping_rate_ = 0.0;                   ///< c of the relaxation [1/s]
 
   StableTimeStep stable_;
   double time_step_ = 0.0;

@@ -132,6 +132,7 @@ double Solver::joint_loop(std::int64_t step, double time) {
       if (!next) break;
       j = static_cast<const std::uint8_t*>(next) - slow;
       if (!broken[j]) {
+        if (relaxing_) continue;  // relaxation: keep the fast pass's elastic forces, no damage
         const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
         dissipated += r.dissipated;
         if (!r.broken) {

@@ -15,6 +15,13 @@ FieldOutput::FieldOutput(const std::filesystem::path& output_folder)
 }
 
 void FieldOutput::write(const fdem::Solver& solver) {
+  const std::string name = fmt::format("fields_{:04d}.vtu", count_);
+  write_state_vtu(solver, folder_ / "fields" / name);
+  collection_.add(solver.time(), "fields/" + name);
+  ++count_;
+}
+
+void write_state_vtu(const fdem::Solver& solver, const std::filesystem::path& file) {
   const fdem::NodeArrays& nodes = solver.nodes();
   const std::size_t node_count = nodes.size();
   std::vector<double> displacement(3 * node_count), velocity(3 * node_count);
@@ -49,12 +56,9 @@ void FieldOutput::write(const fdem::Solver& solver) {
     fragment.assign(fragments.triangle_fragment.begin(), fragments.triangle_fragment.end());
     cell_data.push_back({"fragment", 1, fragment});
   }
-  const std::string name = fmt::format("fields_{:04d}.vtu", count_);
   // Points are the reference positions; ParaView's "Warp By Vector" on displacement shows the motion.
-  write_vtu(folder_ / "fields" / name, {nodes.x0, nodes.y0, connectivity, 3, VtkCellType::triangle},
+  write_vtu(file, {nodes.x0, nodes.y0, connectivity, 3, VtkCellType::triangle},
             {{"displacement", 3, displacement}, {"velocity", 3, velocity}}, cell_data, solver.time());
-  collection_.add(solver.time(), "fields/" + name);
-  ++count_;
 }
 
 void write_mesh_vtu(const mesh::TriangleMesh& mesh, const std::filesystem::path& output_folder) {

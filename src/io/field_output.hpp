@@ -24,6 +24,9 @@ private:
   int count_ = 0;
 };
 
+/// Writes one snapshot of the solver's state to `file` (the fields FieldOutput writes, at the solver's time).
+void write_state_vtu(const fdem::Solver& solver, const std::filesystem::path& file);
+
 /// Writes the triangles as mesh.vtu and the boundary edges as boundary.vtu (cell data "group").
 void write_mesh_vtu(const mesh::TriangleMesh& mesh, const std::filesystem::path& output_folder);
 

@@ -184,6 +184,24 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
                                             hole.charge));
   }
 
+  if (document.has_section("in_situ")) {
+    const Section s = document.section("in_situ");
+    InSituSpec in_situ;
+    in_situ.stress = {s.number("horizontal"), s.number("vertical"), s.number("shear"), s.number("vertical_gradient"), 0.0};
+    in_situ.velocity_ratio = positive(s, "velocity_ratio");
+    if (s.has("ramp_time")) {
+      in_situ.ramp_time = s.number("ramp_time");
+      if (*in_situ.ramp_time < 0.0) s.fail("ramp_time", "'ramp_time' must not be negative");
+    }
+    if (s.has("max_time")) in_situ.max_time = positive(s, "max_time");
+    if (in_situ.ramp_time && in_situ.max_time && *in_situ.max_time <= *in_situ.ramp_time)
+      s.fail("max_time", "'max_time' must exceed 'ramp_time'");
+    in_situ.damping_ratio = s.number("damping_ratio");
+    if (in_situ.damping_ratio < 0.0) s.fail("damping_ratio", "'damping_ratio' must not be negative");
+    scenario.locations["in_situ"] = s.where("horizontal");
+    scenario.in_situ = in_situ;
+  }
+
   const Section run = document.section("run");
   scenario.run.end_time = positive(run, "end_time");
   scenario.run.time_step_safety = positive(run, "time_step_safety");

@@ -10,6 +10,7 @@
 #include "analysis/probes.hpp"
 #include "explosive/chapman_jouguet.hpp"
 #include "fdem/model_setup.hpp"
+#include "insitu/far_field.hpp"
 #include "io/parameters.hpp"
 #include "mesh/mesh_generator.hpp"
 
@@ -45,6 +46,15 @@ struct RunSpec {
   double energy_interval = 0.0;    ///< between energy.csv rows [s]
 };
 
+/// The [in_situ] table: far-field stress (compressive positive) and how dynamic relaxation runs.
+struct InSituSpec {
+  insitu::FarFieldStress stress;          ///< `top` is filled in from the mesh
+  double velocity_ratio = 0.001;          ///< ψ of v_cr (seed 001, eq. 9)
+  std::optional<double> ramp_time;        ///< [s]; default 4 L/c_p
+  std::optional<double> max_time;         ///< [s]; default ramp_time + 200 L/c_p
+  double damping_ratio = 1.0;             ///< ξ of the mass-proportional damping
+};
+
 /// The parsed scenario.
 struct Scenario {
   std::string name;                         ///< from [scenario] name or the file stem
@@ -60,6 +70,7 @@ struct Scenario {
   std::map<std::string, explosive::PressureHistory> pressures;
   std::map<std::string, explosive::ChapmanJouguetCharge> explosives;  ///< user-defined [explosive.NAME]
   std::vector<LoadSpec> loads;
+  std::optional<InSituSpec> in_situ;        ///< in-situ stress by dynamic relaxation before the blast
   RunSpec run;
   std::vector<analysis::Probe> probes;
   std::string toml_text;                    ///< the document with overrides, as run

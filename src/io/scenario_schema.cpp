@@ -114,6 +114,25 @@ ParameterSchema make_schema() {
   text("load[].direction", "normal", "normal: pressure; tangential: shear traction along the side, "
                                      "counter-clockwise around the domain", {"normal", "tangential"});
 
+  // In-situ stress: compressive positive at this boundary (rock mechanics); Brisance itself is tension positive.
+  number("in_situ.horizontal", D::pressure, std::nullopt, "in-situ horizontal stress sigma_h along x, COMPRESSIVE "
+                                                          "POSITIVE (\"30 MPa\" squeezes the rock)");
+  number("in_situ.vertical", D::pressure, std::nullopt, "in-situ vertical stress sigma_v along y at the top of the "
+                                                        "domain, COMPRESSIVE POSITIVE");
+  number("in_situ.shear", D::pressure, "0", "in-situ shear stress tau_xy in the same compressive-positive convention "
+                                            "(the tension-positive sigma_xy is -tau_xy)");
+  number("in_situ.vertical_gradient", D::stress_gradient, "0", "growth of sigma_v with depth below the top of the domain "
+                                                               "(e.g. rho g = 27 kPa/m), balanced by an equal downward "
+                                                               "body force kept on during the blast");
+  number("in_situ.velocity_ratio", D::dimensionless, "0.001", "psi of the relaxation criterion v_cr = psi "
+                                                              "min(sigma_1, sigma_2)/(rho c_p) (seed 001 eq. 9)");
+  number("in_situ.ramp_time", D::time, std::nullopt, "time over which the boundary tractions rise linearly before "
+                                                     "they are held (default: 4 L/c_p, L the largest domain extent)");
+  number("in_situ.max_time", D::time, std::nullopt, "relaxation time after which the run stops with exit code 3 if the "
+                                                    "speeds are still above v_cr (default: ramp_time + 200 L/c_p)");
+  number("in_situ.damping_ratio", D::dimensionless, "1", "relaxation mass damping c = 2 xi omega_1 as a fraction xi "
+                                                         "of critical for the lowest-mode estimate omega_1 = pi c_s/(2 L)");
+
   number("run.end_time", D::time, std::nullopt, "simulated time");
   number("run.time_step_safety", D::dimensionless, "0.5", "time step as a fraction of the critical step");
   number("run.output_interval", D::time, std::nullopt, "time between field snapshots (default: end_time/20)");

@@ -14,6 +14,7 @@
 #include "analysis/fragments.hpp"
 #include "io/field_output.hpp"
 #include "io/fracture_output.hpp"
+#include "io/in_situ_stage.hpp"
 #include "io/progress.hpp"
 
 namespace brisance::io {
@@ -81,6 +82,7 @@ analysis::ProbeSet locate_probes(const Scenario& scenario, const fdem::Solver& s
 SetupSummary check_setup(const Scenario& scenario) {
   fdem::Solver solver(build_model(scenario, build_mesh(scenario)));
   locate_probes(scenario, solver);
+  if (scenario.in_situ) plan_in_situ(scenario, solver);
   return {solver.triangles().size(), solver.nodes().size(), solver.joints().size(),
           scenario.run.time_step_safety * solver.stable_time_step().critical};
 }
@@ -169,6 +171,8 @@ void run_simulation(const Scenario& scenario, const RunOptions& options) {
   double next_output = 0.0, next_energy = 0.0;
   std::int64_t last_snapshot_step = 0;
   try {
+    // In-situ stress first: the blast starts at t = 0 from the relaxed state.
+    if (scenario.in_situ) run_in_situ_stage(scenario, solver, out, summary);
     fields.write(solver);
     next_output += scenario.run.output_interval;
     write_probes();

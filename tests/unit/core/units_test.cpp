@@ -73,6 +73,9 @@ TEST(Units, ConvertsEveryUnitToSi) {
       {"60 Hz", Dimension::frequency, 60.0},
       {"10 kHz", Dimension::frequency, 1e4},
       {"10 1/s", Dimension::frequency, 10.0},
+      {"27 kPa/m", Dimension::stress_gradient, 27e3},
+      {"0.027 MPa/m", Dimension::stress_gradient, 27e3},
+      {"27000 Pa/m", Dimension::stress_gradient, 27e3},
   };
   for (const auto& c : cases) {
     EXPECT_NEAR(parsed(c.text, c.dimension), c.expected, 1e-12 * std::abs(c.expected)) << c.text;

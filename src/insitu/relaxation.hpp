@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// Dynamic relaxation of the in-situ stress before a blast (seed 001, section 2.3, Fig. 3).
+#include <cstdint>
+
+#include "fdem/solver.hpp"
+#include "insitu/far_field.hpp"
+
+namespace brisance::insitu {
+
+/// How the relaxation runs.
+struct RelaxationSettings {
+  double ramp_time = 0.0;       ///< the static forces rise linearly over this time, then stay [s]
+  double max_time = 0.0;        ///< relaxation gives up at this time [s]
+  double critical_speed = 0.0;  ///< v_cr: converged once every nodal speed stays below it [m/s]
+  double hold_time = 0.0;       ///< ... for this long (so a turning point of an oscillation does not count) [s]
+  double damping_rate = 0.0;    ///< mass-proportional damping c [1/s]
+  int check_interval = 10;      ///< steps between checks of the largest speed
+  /// Remove the rigid-body part of the velocity at every check: for a domain that no fixed or roller
+  /// side holds (dashpots and dead tractions only), which is free to drift, and which an anisotropic
+  /// stress even drives to rotate (the dead tractions' moment grows with the angle φ, M ≈ (σ_xx − σ_yy) A φ).
+  bool remove_rigid_motion = false;
+};
+
+/// What the relaxation did.
+struct RelaxationResult {
+  std::int64_t steps = 0;
+  double time = 0.0;            ///< relaxation time used [s]
+  double max_speed = 0.0;       ///< largest nodal speed at the end [m/s]
+  bool converged = false;
+};
+
+/// Critical nodal speed v_cr = ψ min(|σ_1|, |σ_2|)/(ρ c_p) (seed 001, eq. 9) at height y [m/s], with the
+/// smaller NON-ZERO principal magnitude (a uniaxial state would otherwise never converge); 0 when
+/// the stress is zero there.
+double critical_speed(const FarFieldStress& stress, double y, double velocity_ratio, const material::ElasticMaterial& rock);
+
+/// Mass-proportional damping rate c = 2 ξ ω₁ [1/s] with the lowest-mode estimate ω₁ = π c_s / (2 L)
+/// (quarter shear wave over the domain's largest extent L, a lower bound for a domain held on one
+/// side or more). Every underdamped mode of M ü + c M u̇ + K u = f then decays as e^(−c t/2) = e^(−ξ ω₁ t),
+/// and ξ = 1 damps the lowest one critically: the fastest uniform decay (P. Underwood 1983, "Dynamic
+/// relaxation", in Belytschko & Hughes (eds.), Computational Methods for Transient Analysis, pp. 245–265).
+/// Damping proportional to mass leaves the static equilibrium K u = f unchanged.
+double damping_rate(double damping_ratio, double largest_extent, const material::ElasticMaterial& rock);
+
+/// Subtracts from the nodal velocities their rigid-body part: the centre-of-mass velocity P/M and the
+/// rotation ω = H/I about the centre of mass (H the angular momentum, I the polar moment of inertia).
+void remove_rigid_motion(fdem::NodeArrays& nodes);
+
+/// Ramps the solver's static forces up over `ramp_time` and holds them, with pressure loads off,
+/// joints elastic and mass-proportional damping, until the largest nodal speed stays below v_cr for
+/// `hold_time` or `max_time` is reached. Leaves the solver at the relaxed state with its clock at 0
+/// and the static forces fully on (they stay on for the blast); does not throw on non-convergence.
+RelaxationResult relax(fdem::Solver& solver, const RelaxationSettings& settings);
+
+}  // namespace brisance::insitu
