@@ -64,6 +64,11 @@ inline double evaluate(const PressureHistory& history, double t) {
   return std::visit([t](const auto& shape) { return shape(t); }, history);
 }
 
+/// The first time [s] after a history's peak at which it has fallen to `level` [Pa] (+∞ if it
+/// never does within 1 s): sampled on a geometric grid from 10 ns (a thousand points a decade),
+/// then refined by bisection. Used for when a hole's detonation products start to flow.
+double time_to_fall_below(const PressureHistory& history, double level);
+
 /// The shape names accepted in scenarios, in declaration order.
 inline constexpr std::string_view pressure_shape_names[] = {TablePressure::key, ExponentialPulse::key,
                                                             PowerExponentialPulse::key, StepPressure::key};

@@ -11,6 +11,7 @@
 #include "contact/contact_forces.hpp"
 #include "explosive/pressure_history.hpp"
 #include "fracture/joint_set.hpp"
+#include "gas/constant_front_gas.hpp"
 #include "material/elastic.hpp"
 #include "mesh/triangle_mesh.hpp"
 
@@ -40,6 +41,18 @@ struct PressureLoad {
   bool tangential = false;                             ///< shear instead of normal pressure
 };
 
+/// A hole whose detonation gas pressurises it and its cracks (gas/constant_front_gas.hpp).
+struct GasHole {
+  std::string boundary;      ///< the hole wall's boundary group; must also carry a PressureLoad
+  gas::HoleCharge charge;    ///< p_gm, the time the products start to flow, liner
+};
+
+/// Detonation-gas pressurisation of holes and connected cracks (seed 001 eq. 7); needs joints and contact.
+struct GasSetup {
+  std::vector<GasHole> holes;
+  gas::ConstantFrontParameters parameters;
+};
+
 /// A set of triangles moved rigidly at a prescribed velocity (a loading platen): their nodes are
 /// driven, and the solver reports the force the rest of the model exerts on them.
 struct KinematicBody {
@@ -62,6 +75,9 @@ struct ModelSetup {
   std::vector<KinematicBody> kinematic_bodies;
   /// Penalty contact with Coulomb friction between separate bodies and across broken joints.
   std::optional<contact::ContactParameters> contact;
+  /// Detonation gas in the holes and their cracks; the wall of a gas hole carries the larger of
+  /// its load's pulse and the gas pressure.
+  std::optional<GasSetup> gas;
 };
 
 }  // namespace brisance::fdem

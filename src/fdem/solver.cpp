@@ -24,6 +24,7 @@ Solver::Solver(ModelSetup setup) : setup_(std::move(setup)) {
   build_joints();
   build_boundary_conditions();
   build_contact();
+  build_gas();
   compute_stable_time_step();
   time_step_ = stable_.critical * 0.5;
   // A velocity of ten P-wave speeds means strains of order ten: the run has blown up.
@@ -216,7 +217,8 @@ void Solver::apply_external_loads() {
   if (relaxing_) return;  // the holes stay unloaded while the in-situ stress settles
   for (std::size_t l = 0; l < setup_.loads.size(); ++l) {
     const PressureLoad& load = setup_.loads[l];
-    const double pressure = explosive::evaluate(load.history, time_ - load.start_time);
+    double pressure = explosive::evaluate(load.history, time_ - load.start_time);
+    if (!load_gas_pressure_.empty()) pressure = std::max(pressure, load_gas_pressure_[l]);
     if (pressure == 0.0) continue;
     for (const auto& [a, b] : load_edges_[l]) {
       const std::int32_t na = loaded_nodes_[a], nb = loaded_nodes_[b];
@@ -237,6 +239,7 @@ void Solver::step() {
   const double dt = time_step_;
   const bool energy_step = energy_requested_;
   energy_requested_ = false;
+  update_gas();
   apply_external_loads();
 
   const std::size_t loaded = loaded_nodes_.size();
@@ -277,6 +280,7 @@ void Solver::step() {
       // faces' contact now stores (same positions) was handed over, not lost.
       joint_dissipated_ -= contact_forces_.energies().handed_over;
     }
+    if (gas_ && add_gas_forces()) with_contact = true;  // crack-face gas forces ride on the contact arrays
   }
   double joint_stored = 0.0;
   if (energy_step && !joints_.nodes.empty()) joint_stored = joint_stored_energy_;
@@ -344,6 +348,7 @@ void Solver::step() {
   // split into the halves before and after t^n: the energies sampled at t^n pair with the first.
   // The kinematic bodies move at constant velocity, so their power is the same in both halves.
   double work_before = body_power, work_after = body_power, absorbed_before = 0.0, absorbed_after = 0.0;
+  if (gas_) gas_power(work_before, work_after);
   for (std::size_t i = 0; i < loaded; ++i) {
     const std::int32_t node = loaded_nodes_[i];
     work_before += load_fx_[i] * saved_vx_[i] + load_fy_[i] * saved_vy_[i];

@@ -108,6 +108,8 @@ public:
   void pre_break_joints(const std::vector<std::int32_t>& joints);
   /// The contact search (pair list, number of searches), when contact is on.
   const contact::ContactSearch* contact_search() const { return contact_search_.get(); }
+  /// The detonation-gas model, when the setup has gas (pressures at the last step).
+  const gas::GasModel* gas() const { return gas_.get(); }
   /// Contact energies and the number of overlapping pairs at the last step.
   const contact::ContactEnergies& contact_energies() const { return contact_forces_.energies(); }
 
@@ -146,6 +148,15 @@ private:
   bool integrate_nodes(double dt, bool with_contact);
   static int padded_gather_width(int count);
   void apply_external_loads();
+  // Detonation gas (solver_gas.cpp).
+  void build_gas();
+  double hole_area(const std::vector<std::array<std::int32_t, 2>>& edges) const;
+  /// Updates the gas model at x^n and sets the wall pressures and crack-face forces it gives.
+  void update_gas();
+  /// Adds the crack-face forces to the contact force arrays; true if there were any.
+  bool add_gas_forces();
+  /// Power of the crack-face forces with v^{n−½} and v^{n+½}, added to `before` and `after` [W/m].
+  void gas_power(double& before, double& after) const;
   /// Relaxation damping of every node: from the explicit v (in vx, vy) and v⁻; returns its dissipation [J/m].
   double apply_mass_damping(double dt);
   [[noreturn]] void report_blow_up() const;
@@ -193,6 +204,13 @@ private:
   std::vector<double> saved_vx_, saved_vy_;          ///< v^{n−½} of loaded then dashpot nodes
   std::vector<double> previous_vx_, previous_vy_;    ///< v^{n−½} of all nodes, on energy steps and while relaxing
   std::vector<StaticNodalForce> static_forces_;
+  std::unique_ptr<gas::GasModel> gas_;
+  std::vector<std::int32_t> gas_hole_load_;                          ///< per gas hole: its load
+  std::vector<std::vector<std::array<std::int32_t, 2>>> gas_hole_edges_;  ///< per gas hole: wall edges
+  std::vector<double> load_gas_pressure_;                            ///< per load: gas pressure on it [Pa]
+  std::vector<double> joint_volume_;                                 ///< opened area of each broken joint [m²]
+  std::vector<std::int32_t> gas_force_node_;                         ///< crack-face forces this step
+  std::vector<double> gas_force_x_, gas_force_y_, gas_saved_vx_, gas_saved_vy_;
   std::vector<double> static_saved_vx_, static_saved_vy_;  ///< v^{n−½} of the static-force nodes
   double static_force_scale_ = 1.0;
   bool relaxing_ = false;

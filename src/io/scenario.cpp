@@ -88,6 +88,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     hole.charge = h.string("charge");
     hole.delay = h.number("delay");
     if (hole.delay < 0.0) h.fail("delay", "'delay' must not be negative");
+    hole.liner = h.boolean("liner");
     scenario.holes.push_back(std::move(hole));
   }
 
@@ -119,6 +120,12 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
 
   scenario.damping_ratio = rock.number("damping");
   if (scenario.damping_ratio < 0.0) rock.fail("damping", "'damping' must not be negative");
+
+  if (document.has_section("gas") && document.section("gas").boolean("enabled")) {
+    const Section g = document.section("gas");
+    scenario.gas = GasSpec{positive(g, "front_speed")};
+    scenario.locations["gas"] = g.where("enabled");
+  }
 
   if (document.has_section("fracture") && document.section("fracture").boolean("enabled")) {
     const Section f = document.section("fracture");
@@ -278,16 +285,38 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
                                    fdem::boundary_kind_names[static_cast<int>(kind)]));
     }
   }
+  std::optional<double> gas_gamma;
+  if (scenario.gas) setup.gas = fdem::GasSetup{{}, {scenario.gas->front_speed, 3.0}};
   for (const HoleSpec& hole : scenario.holes) {
-    if (hole.charge.empty()) continue;
-    fdem::PressureLoad load{check_group(hole.geometry.name), {}, hole.delay};
-    if (auto charge = resolve_charge(scenario, hole)) {
+    const auto charge = hole.charge.empty() ? std::nullopt : resolve_charge(scenario, hole);
+    if (hole.charge.empty() && !scenario.gas) continue;
+    // With gas, an uncharged (relief) hole gets a zero load so that gas reaching it presses its wall.
+    fdem::PressureLoad load{check_group(hole.geometry.name), explosive::StepPressure{0.0, 0.0}, hole.delay};
+    if (charge) {
       load.history = charge->wall_pulse();
-    } else {
+    } else if (!hole.charge.empty()) {
       load.history = scenario.pressures.at(hole.charge);
+    }
+    if (setup.gas) {
+      // Products of a Chapman–Jouguet charge at p_gm (eq. 4) start to flow once the pulse, past its
+      // peak, has fallen to p_gm; a hole loaded by a [[pressure]] history releases no gas.
+      gas::HoleCharge gas_charge{0.0, hole.delay, hole.liner};
+      if (charge) {
+        if (gas_gamma && *gas_gamma != charge->gamma)
+          throw InputError(fmt::format("{}: hole '{}': all charges must share one gamma for the gas model (found {} and {})",
+                                       scenario.locations.at("gas"), hole.geometry.name, *gas_gamma, charge->gamma));
+        gas_gamma = charge->gamma;
+        gas_charge.fill_pressure = charge->borehole_pressure();
+        gas_charge.start_time = hole.delay + explosive::time_to_fall_below(load.history, gas_charge.fill_pressure);
+      }
+      setup.gas->holes.push_back({load.boundary, gas_charge});
     }
     setup.loads.push_back(std::move(load));
   }
+  if (setup.gas && gas_gamma) setup.gas->parameters.adiabatic_exponent = *gas_gamma;
+  if (setup.gas && (!setup.fracture || !setup.contact))
+    throw InputError(fmt::format("{}: [gas] needs [fracture] (with its contact keys): the gas flows through broken joints",
+                                 scenario.locations.at("gas")));
   for (const LoadSpec& load : scenario.loads)
     setup.loads.push_back({check_group(load.boundary), scenario.pressures.at(load.pressure), 0.0, load.tangential});
   setup.mesh = std::move(mesh);

@@ -29,6 +29,12 @@ struct HoleSpec {
   mesh::Hole geometry;
   std::string charge;   ///< explosive or pressure name; empty = unloaded
   double delay = 0.0;   ///< [s]
+  bool liner = false;   ///< no gas into its cracks
+};
+
+/// The [gas] table: detonation-gas pressurisation of the holes and their cracks.
+struct GasSpec {
+  double front_speed = 200.0;  ///< [m/s]
 };
 
 /// A normal pressure on a side of the domain.
@@ -70,6 +76,7 @@ struct Scenario {
   std::map<std::string, explosive::PressureHistory> pressures;
   std::map<std::string, explosive::ChapmanJouguetCharge> explosives;  ///< user-defined [explosive.NAME]
   std::vector<LoadSpec> loads;
+  std::optional<GasSpec> gas;               ///< detonation gas after the pulse
   std::optional<InSituSpec> in_situ;        ///< in-situ stress by dynamic relaxation before the blast
   RunSpec run;
   std::vector<analysis::Probe> probes;

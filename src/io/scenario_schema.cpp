@@ -42,6 +42,9 @@ ParameterSchema make_schema() {
   text("hole[].charge", "", "an [explosive.NAME], a built-in explosive (anfo, emulsion, tnt, petn, anfo_angooran, "
                             "seed001) or a [[pressure]] name; empty = unloaded hole");
   number("hole[].delay", D::time, "0", "detonation time of the hole's charge");
+  s.declare({"hole[].liner", K::boolean, D::dimensionless, "false",
+             "the hole is lined: no detonation gas enters its cracks and its wall carries the shock pulse only "
+             "(seed 001's runs without gas pressurisation)", {}});
 
   text("mesh.generator", "gmsh", "graded Delaunay mesh by Gmsh, or a structured mesh of right triangles "
                                  "(rectangle without holes; cell size = size_max)", {"gmsh", "structured"});
@@ -58,6 +61,12 @@ ParameterSchema make_schema() {
 
   number("rock.damping", D::dimensionless, "0", "element viscous damping ratio k_mu (seed 001 Table 1: 1.0): viscosity "
                                              "k_mu 2 h sqrt(E rho), critical for each element's highest mode at 1");
+
+  s.declare({"gas.enabled", K::boolean, D::dimensionless, "true",
+             "detonation gas (seed 001 eq. 7): after the pulse, each Chapman-Jouguet hole's products, p = p_gm (V0/V)^gamma, "
+             "fill the hole and flow into its broken joints; without a [gas] table there is no gas", {}});
+  number("gas.front_speed", D::velocity, "200 m/s", "speed of the gas front along the cracks (seed 001: 200 m/s, "
+                                                  "measured 196-279 m/s)");
 
   s.declare({"fracture.enabled", K::boolean, D::dimensionless, "true",
              "cohesive joints between all triangles (Munjiza FDEM); without a [fracture] table the rock is a continuum", {}});

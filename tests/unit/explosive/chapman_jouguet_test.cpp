@@ -88,3 +88,19 @@ TEST(PressurePulse, StepAndTable) {
 
 }  // namespace
 }  // namespace brisance::explosive
+
+namespace brisance::explosive {
+namespace {
+
+// When the products start to flow (gas model): the seed 001 pulse p = 4 p_m (2^(−s) − 2^(−2s)),
+// s = t/t_r, falls to p_gm = p_m/11 where u = 2^(−s) solves 4(u − u²) = 1/11 on the decaying side:
+// u = (1 − √(10/11))/2, t = −t_r log₂ u = 5.4255 t_r.
+TEST(PressurePulse, FallsToTheFillPressureAtTheClosedFormTime) {
+  const ExponentialPulse pulse{1981.7e6, 25e-6};
+  const double expected = -25e-6 * std::log2(0.5 * (1.0 - std::sqrt(10.0 / 11.0)));
+  EXPECT_NEAR(time_to_fall_below(pulse, 1981.7e6 / 11.0), expected, 1e-9 * expected);
+  EXPECT_TRUE(std::isinf(time_to_fall_below(StepPressure{1e6, 1e-4}, 0.5e6))) << "a step never falls";
+}
+
+}  // namespace
+}  // namespace brisance::explosive

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// Detonation gas in the solver: the hole and crack volumes the gas model sees, and the gas
+/// pressure on hole walls and crack faces (seed 001 eq. 7; gas/constant_front_gas.hpp).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "fdem/solver.hpp"
+
+namespace brisance::fdem {
+
+void Solver::build_gas() {
+  if (!setup_.gas) return;
+  if (!setup_.fracture || !setup_.contact)
+    throw InputError("gas: detonation gas needs [fracture] with contact: it flows through broken joints");
+  gas::CrackTopology topology;
+  auto vertex_of = [this](std::int32_t node) { return original_triangles_[node / 3][node % 3]; };
+  for (const auto& t : original_triangles_) topology.vertex_count = std::max({topology.vertex_count, t[0] + 1, t[1] + 1, t[2] + 1});
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    topology.joint_vertices.push_back({vertex_of(joints_.nodes[j][0]), vertex_of(joints_.nodes[j][1])});
+    topology.joint_length.push_back(joints_.length[j]);
+  }
+  std::vector<gas::HoleCharge> charges;
+  std::vector<double> initial_volume;
+  const mesh::TriangleMesh& mesh = setup_.mesh;
+  for (const GasHole& hole : setup_.gas->holes) {
+    const std::int32_t group = mesh.find_boundary(hole.boundary);
+    const auto load = std::find_if(setup_.loads.begin(), setup_.loads.end(),
+                                   [&](const PressureLoad& l) { return l.boundary == hole.boundary && !l.tangential; });
+    if (group < 0 || load == setup_.loads.end())
+      throw InputError(fmt::format("gas: hole '{}' needs a wall group and a pressure load", hole.boundary));
+    gas_hole_load_.push_back(static_cast<std::int32_t>(load - setup_.loads.begin()));
+    std::vector<std::array<std::int32_t, 2>> edges;
+    std::vector<std::int32_t> vertices;
+    for (std::size_t e = 0; e < mesh.boundary_edges.size(); ++e) {
+      if (mesh.boundary_edge_group[e] != group) continue;
+      edges.push_back(mesh.boundary_edges[e]);
+      for (const std::int32_t node : mesh.boundary_edges[e]) vertices.push_back(vertex_of(node));
+    }
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    topology.hole_vertices.push_back(std::move(vertices));
+    gas_hole_edges_.push_back(std::move(edges));
+    initial_volume.push_back(hole_area(gas_hole_edges_.back()));
+    charges.push_back(hole.charge);
+  }
+  gas_ = std::make_unique<gas::ConstantFrontGas>(std::move(topology), std::move(charges), setup_.gas->parameters,
+                                                 std::move(initial_volume));
+  load_gas_pressure_.assign(setup_.loads.size(), 0.0);
+  joint_volume_.assign(joints_.size(), 0.0);
+}
+
+double Solver::hole_area(const std::vector<std::array<std::int32_t, 2>>& edges) const {
+  // The wall's edges run with the rock on their left, so clockwise around the hole.
+  double twice_area = 0.0;
+  for (const auto& [a, b] : edges) twice_area -= nodes_.x[a] * nodes_.y[b] - nodes_.x[b] * nodes_.y[a];
+  return 0.5 * twice_area;
+}
+
+void Solver::update_gas() {
+  gas_force_node_.clear();
+  gas_force_x_.clear();
+  gas_force_y_.clear();
+  if (!gas_ || relaxing_) return;
+  const double* x = nodes_.x.data();
+  const double* y = nodes_.y.data();
+  std::vector<double> hole_volume;
+  for (const auto& edges : gas_hole_edges_) hole_volume.push_back(hole_area(edges));
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    if (!joints_.broken[j]) continue;
+    // The gap between the faces: quadrilateral a1, a2, b2, b1 (clockwise when open, B being on
+    // the right of a1 → a2), area −½ (b2 − a1) × (b1 − a2).
+    const auto& n = joints_.nodes[j];
+    const double cross = (x[n[3]] - x[n[0]]) * (y[n[2]] - y[n[1]]) - (y[n[3]] - y[n[0]]) * (x[n[2]] - x[n[1]]);
+    joint_volume_[j] = std::max(0.0, -0.5 * cross);
+  }
+  gas_->update({hole_volume, joint_volume_, joints_.broken}, time_);
+  for (std::size_t h = 0; h < gas_hole_load_.size(); ++h) load_gas_pressure_[gas_hole_load_[h]] = gas_->hole_pressure()[h];
+  const std::span<const double> pressure = gas_->joint_pressure();
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    if (!(pressure[j] > 0.0)) continue;
+    // Each face is pushed back into its triangle: face a1 → a2 of A has L n_out = (dy, −dx);
+    // face b1 → b2 of B (B on its right) has L n_out = (−dy, dx). Half to each node.
+    const auto& n = joints_.nodes[j];
+    const double half = 0.5 * pressure[j];
+    const double ax = x[n[1]] - x[n[0]], ay = y[n[1]] - y[n[0]];
+    const double bx = x[n[3]] - x[n[2]], by = y[n[3]] - y[n[2]];
+    const double force[4][2] = {{-half * ay, half * ax}, {-half * ay, half * ax}, {half * by, -half * bx}, {half * by, -half * bx}};
+    for (int k = 0; k < 4; ++k) {
+      gas_force_node_.push_back(n[k]);
+      gas_force_x_.push_back(force[k][0]);
+      gas_force_y_.push_back(force[k][1]);
+    }
+  }
+}
+
+bool Solver::add_gas_forces() {
+  gas_saved_vx_.resize(gas_force_node_.size());
+  gas_saved_vy_.resize(gas_force_node_.size());
+  for (std::size_t k = 0; k < gas_force_node_.size(); ++k) {
+    const std::int32_t node = gas_force_node_[k];
+    contact_fx_[node] += gas_force_x_[k];
+    contact_fy_[node] += gas_force_y_[k];
+    gas_saved_vx_[k] = nodes_.vx[node];
+    gas_saved_vy_[k] = nodes_.vy[node];
+  }
+  return !gas_force_node_.empty();
+}
+
+void Solver::gas_power(double& before, double& after) const {
+  for (std::size_t k = 0; k < gas_force_node_.size(); ++k) {
+    const std::int32_t node = gas_force_node_[k];
+    before += gas_force_x_[k] * gas_saved_vx_[k] + gas_force_y_[k] * gas_saved_vy_[k];
+    after += gas_force_x_[k] * nodes_.vx[node] + gas_force_y_[k] * nodes_.vy[node];
+  }
+}
+
+}  // namespace brisance::fdem

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Detonation gas coupled to the rock (seed 001 eq. 7): a single hole with seed 001's charge and
+// joints, on a coarse mesh. After the pulse has fallen to p_gm (5.43 t_r = 0.136 ms) the products
+// flow into the broken joints at 200 m/s and press on the hole wall and the crack faces:
+//  * the gas pressure on the wall lies between 0 and p_gm = 180.2 MPa, and cracks behind the
+//    front carry the same pressure (one connected group);
+//  * the energy balance still closes: the gas's work on the faces counts as external work
+//    (without it the balance would be off by the gas work, about 2 % of the pulse's work here);
+//  * a lined hole puts no gas into its cracks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "verification/verification_support.hpp"
+
+namespace brisance::verification {
+namespace {
+
+std::string blast(bool liner) {
+  return std::string(sandstone_toml) + R"(
+damping = 1.0
+[domain]
+width = "0.6 m"
+height = "0.6 m"
+[[hole]]
+name = "blasthole"
+diameter = "100 mm"
+charge = "seed001"
+liner = )" + (liner ? "true" : "false") + R"(
+[explosive.seed001]
+base = "seed001"
+charge_diameter = "70 mm"
+[mesh]
+size_at_holes = "10 mm"
+size_max = "40 mm"
+[fracture]
+tensile_strength = "6 MPa"
+cohesion = "19 MPa"
+friction_angle = 40
+fracture_energy_mode_i = "200 J/m2"
+fracture_energy_mode_ii = "600 J/m2"
+joint_normal_penalty = "540 GPa"
+joint_shear_penalty = "540 GPa"
+contact_penalty = "78.2 GPa"
+sliding_friction_angle = 40
+[gas]
+front_speed = "200 m/s"
+[boundary]
+left = "non_reflecting"
+right = "non_reflecting"
+top = "non_reflecting"
+bottom = "non_reflecting"
+[run]
+end_time = "0.35 ms"
+)";
+}
+
+TEST(GasBlast, GasPressurisesConnectedCracksAndTheBalanceCloses) {
+  Case c(blast(false));
+  c.solver.request_energy();
+  c.run([&] { c.solver.request_energy(); });
+  const gas::GasModel* gas = c.solver.gas();
+  ASSERT_NE(gas, nullptr);
+  const double wall = gas->hole_pressure()[0];
+  EXPECT_GT(wall, 0.0);
+  EXPECT_LT(wall, 180.2e6);
+  int pressurised = 0;
+  for (const double p : gas->joint_pressure())
+    if (p > 0.0) {
+      ++pressurised;
+      EXPECT_DOUBLE_EQ(p, wall) << "one connected group, one pressure";
+    }
+  EXPECT_GT(pressurised, 10) << "the front should have entered the cracks around the hole";
+  const fdem::Energies& e = c.solver.energies();
+  std::printf("gas: wall pressure %.4g MPa, %d pressurised joints; balance error %.3g of %.4g J/m\n", wall / 1e6,
+              pressurised, e.balance_error(), e.external_work);
+  // 0.5 %: the blast regression (no gas) closes to 0.41 % of the external work.
+  EXPECT_LT(std::abs(e.balance_error()), 5e-3 * e.external_work);
+}
+
+TEST(GasBlast, LinerKeepsTheGasOut) {
+  Case c(blast(true));
+  c.run([] {});
+  const gas::GasModel* gas = c.solver.gas();
+  ASSERT_NE(gas, nullptr);
+  EXPECT_EQ(gas->hole_pressure()[0], 0.0);
+  EXPECT_TRUE(std::all_of(gas->joint_pressure().begin(), gas->joint_pressure().end(), [](double p) { return p == 0.0; }));
+}
+
+}  // namespace
+}  // namespace brisance::verification
