@@ -21,6 +21,21 @@ youngs_modulus = "18 GPa"
 poisson_ratio = 0.17
 )";
 
+/// Seed 001 Table 1's joints and contact as a [fracture] table.
+inline const char* seed_001_fracture_toml = R"(
+[fracture]
+tensile_strength = "6 MPa"
+cohesion = "19 MPa"
+friction_angle = 40
+fracture_energy_mode_i = "200 J/m2"
+fracture_energy_mode_ii = "600 J/m2"
+joint_normal_penalty = "540 GPa"
+joint_shear_penalty = "540 GPa"
+softening = "munjiza"
+contact_penalty = "78.2 GPa"
+sliding_friction_angle = 40
+)";
+
 /// Solver built from scenario text, with its time step set from the scenario's safety factor.
 struct Case {
   io::Scenario scenario;

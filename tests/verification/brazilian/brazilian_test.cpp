@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "io/calibration.hpp"
 #include "io/scenario.hpp"
+#include "verification/verification_support.hpp"
 
 namespace brisance::verification {
 namespace {
@@ -37,19 +38,7 @@ damping = 1.0
 )";
 
 /// The same with seed 001 Table 1's joints and contact.
-const std::string seed_001_toml = continuum_toml + R"(
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = "200 J/m2"
-fracture_energy_mode_ii = "600 J/m2"
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-softening = "munjiza"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
-)";
+const std::string seed_001_toml = continuum_toml + seed_001_fracture_toml;
 
 TEST(BrazilianFormula, StrengthFromPeakForce) {
   // Catalogue F2: f_t = 6 MPa at D = 50 mm, t = 1 m needs P = π D t f_t / 2 = 471.24 kN.

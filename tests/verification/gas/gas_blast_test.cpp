@@ -33,16 +33,7 @@ charge_diameter = "70 mm"
 [mesh]
 size_at_holes = "10 mm"
 size_max = "40 mm"
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = "200 J/m2"
-fracture_energy_mode_ii = "600 J/m2"
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
+)" + seed_001_fracture_toml + R"(
 [gas]
 front_speed = "200 m/s"
 [boundary]
