@@ -95,6 +95,8 @@ public:
   const std::vector<TriangleReference>& references() const { return references_; }
   const material::ElasticMaterial& rock() const { return setup_.rock; }
   const ModelSetup& setup() const { return setup_; }
+  /// Mesh vertex of each triangle corner before the FDEM split (cracks meeting at a vertex connect).
+  const std::vector<std::array<std::int32_t, 3>>& original_triangles() const { return original_triangles_; }
   const Energies& energies() const { return energies_; }
   /// Force [N/m] the rest of the model exerted on each kinematic body in the last step (its
   /// reaction: Σ m (v_free − v_prescribed)/Δt over its nodes), in set-up order.

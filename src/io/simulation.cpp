@@ -14,6 +14,7 @@
 #include "analysis/fragments.hpp"
 #include "io/field_output.hpp"
 #include "io/fracture_output.hpp"
+#include "io/reach_output.hpp"
 #include "io/in_situ_stage.hpp"
 #include "io/progress.hpp"
 
@@ -111,7 +112,7 @@ void run_simulation(const Scenario& scenario, const RunOptions& options) {
   nlohmann::json holes = nlohmann::json::object();
   for (const HoleSpec& hole : scenario.holes) {
     nlohmann::json entry = {{"x", hole.geometry.x}, {"y", hole.geometry.y}, {"diameter", hole.geometry.diameter},
-                            {"charge", hole.charge}, {"delay", hole.delay}};
+                            {"charge", hole.charge}, {"delay", hole.delay}, {"liner", hole.liner}};
     if (auto charge = resolve_charge(scenario, hole)) {
       entry["detonation_pressure"] = charge->detonation_pressure();
       entry["borehole_pressure"] = charge->borehole_pressure();
@@ -160,6 +161,9 @@ void run_simulation(const Scenario& scenario, const RunOptions& options) {
     write_fragments_csv(fragments, out / "fragments.csv");
     if (solver.has_joints()) {
       summary["fracture"] = fracture_summary(solver);
+      const nlohmann::json reach = write_reach(scenario, solver, out);
+      for (const auto& [name, entry] : reach["holes"].items()) summary["holes"][name].update(entry);
+      summary["free_surfaces"] = reach["free_surfaces"];
       write_cracks_vtu(solver, out / "cracks.vtu");
       write_cracks_png(solver, fmt::format("{} - t = {:.3f} ms", scenario.name, solver.time() * 1e3), out / "cracks.png");
     }

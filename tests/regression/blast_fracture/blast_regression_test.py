@@ -46,7 +46,7 @@ def measure(brisance):
         if result.returncode != 0:
             raise AssertionError(f"brisance run failed with exit {result.returncode}:\n{result.stderr}")
         summary = json.loads((out / "summary.json").read_text())
-        for name in ("cracks.vtu", "cracks.png", "fragments.csv"):
+        for name in ("cracks.vtu", "cracks.png", "fragments.csv", "holes.csv"):
             assert (out / name).exists(), f"{name} missing"
         fragments_rows = (out / "fragments.csv").read_text().strip().splitlines()
     assert summary["exit_status"] == "success", summary
@@ -60,6 +60,7 @@ def measure(brisance):
         "fragments": summary["fragments"]["count"],
         "fragments_csv_rows": len(fragments_rows) - 1,
         "energy": {key: summary["energy"][key] for key in ENERGIES + ("balance_error",)},
+        "reach": {key: summary["holes"]["blasthole"][key] for key in ("equivalent_radius", "crushed_radius", "reach")},
     }
 
 
@@ -89,6 +90,16 @@ class BlastRegressionTest(unittest.TestCase):
                                 scale=self.reference["broken_joints"])
         self.assertRelative("fragments", self.measured["fragments"], self.reference["fragments"], COUNT_TOLERANCE)
         self.assertEqual(self.measured["fragments_csv_rows"], self.measured["fragments"], "fragments.csv rows")
+
+    def test_reach(self):
+        """Fracture reach (seed 001 section 4.1.1): it follows the crack pattern, so the count tolerance."""
+        measured, reference = self.measured["reach"], self.reference["reach"]
+        for key in ("equivalent_radius", "crushed_radius"):
+            self.assertRelative(key, measured[key], reference[key], COUNT_TOLERANCE)
+        for direction in ("+x", "-x", "+y", "-y"):
+            self.assertRelative(f"reach {direction}", measured["reach"][direction], reference["reach"][direction],
+                                COUNT_TOLERANCE)
+        self.assertGreaterEqual(measured["equivalent_radius"], 0.05, "at least the hole radius")
 
     def test_energies(self):
         work = self.reference["energy"]["external_work"]
