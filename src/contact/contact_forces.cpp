@@ -239,7 +239,9 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
         own_y = own_x + node_count;
         std::fill(own_x, own_x + 2 * node_count, 0.0);
       }
-#pragma omp for schedule(dynamic, 512)
+      // Static chunks: each thread's buffer, and so the sum, is the same run to run for a given
+      // thread count (dynamic scheduling would make the summation order vary).
+#pragma omp for schedule(static, 256)
       for (std::int64_t p = 0; p < pair_count; ++p) {
         const auto& a_nodes = corners[pair_ids[p][0]];
         const auto& b_nodes = corners[pair_ids[p][1]];

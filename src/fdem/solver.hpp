@@ -174,7 +174,8 @@ private:
   fracture::JointSet joints_;
   // Contact: search with a buffer, forces into dense node arrays, and which triangles take part.
   std::unique_ptr<contact::ContactSearch> contact_search_;
-  contact::ContactForces contact_forces_{contact::AssemblyStrategy::pair_slots};
+  // Thread buffers, not pair slots: the slot table would be rebuilt every step that joints break.
+  contact::ContactForces contact_forces_{contact::AssemblyStrategy::thread_buffers};
   std::vector<double> contact_fx_, contact_fy_;
   std::vector<std::uint8_t> contact_active_;         ///< per triangle: has a broken joint or a boundary edge
   std::vector<std::array<std::int32_t, 3>> triangle_joints_;  ///< joints on each triangle's edges, −1 none
