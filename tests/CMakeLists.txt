@@ -3,6 +3,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 set(BRISANCE_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian python with numpy and meshio")
 
+# Every test runs on one OpenMP thread (ctest -j runs several at once; a test that checks the
+# threaded paths sets its own thread count).
 # Unit tests: tests/unit/<module>/*_test.cpp, one executable per module linking only that
 # module's library (so a test cannot lean on a layer above it), label "unit".
 file(GLOB unit_modules LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
@@ -13,7 +15,7 @@ foreach(module_dir ${unit_modules})
     add_executable(unit_${module} ${module_sources})
     target_link_libraries(unit_${module} PRIVATE brisance_${module} GTest::gtest_main)
     target_compile_definitions(unit_${module} PRIVATE BRISANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(unit_${module} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(unit_${module} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
 
@@ -24,7 +26,7 @@ if(verification_sources)
   target_link_libraries(verification_tests PRIVATE brisance_io GTest::gtest_main)
   target_include_directories(verification_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(verification_tests PRIVATE BRISANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 120)
+  gtest_discover_tests(verification_tests PROPERTIES LABELS verification ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 120)
 endif()
 
 # End-to-end checks of the command line and its outputs (Python + meshio), label "unit"/"regression".
@@ -39,5 +41,5 @@ foreach(script ${script_tests})
   set(name ${folder}.${stem})
   add_test(NAME py.${name} COMMAND ${BRISANCE_PYTHON} ${script} $<TARGET_FILE:brisance>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(py.${name} PROPERTIES LABELS ${label} TIMEOUT 600)
+  set_tests_properties(py.${name} PROPERTIES LABELS ${label} TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 endforeach()

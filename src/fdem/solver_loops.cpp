@@ -116,35 +116,53 @@ double Solver::joint_loop(std::int64_t step, double time) {
   const fracture::CohesiveConstants constants = joints_.constants;
   double dissipated = 0.0, stored = 0.0;
   std::vector<std::int32_t> newly_broken;
+  std::vector<std::vector<std::int32_t>> thread_slow;
+  std::vector<std::int32_t> all_slow;
 #pragma omp parallel reduction(+ : dissipated, stored)
   {
-    // Each thread takes one contiguous range through both passes.
     const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+#pragma omp single
+    thread_slow.assign(static_cast<std::size_t>(threads), {});
+    // Fast pass, vectorised, over one contiguous range per thread: penalty forces of every joint
+    // as if intact and below its peaks.
     const std::int64_t begin = joint_count * thread / threads, end = joint_count * (thread + 1) / threads;
-    // Fast pass, vectorised: penalty forces of every joint as if intact and below its peaks.
     stored += uniform_joint_strength_ ? joint_fast_pass<true>(arrays, constants, begin, end)
                                       : joint_fast_pass<false>(arrays, constants, begin, end);
-    // Slow pass: broken joints carry nothing; damaged ones and those past a peak go through the full law.
-    // memchr skips the (usually long) runs of fast joints many bytes at a time.
-    std::vector<std::int32_t> local_broken;
+    // The flagged joints (memchr skips the long runs of fast ones): broken joints carry nothing;
+    // the others need the full law.
+    std::vector<std::int32_t>& mine = thread_slow[static_cast<std::size_t>(thread)];
     for (std::int64_t j = begin; j < end; ++j) {
       const void* next = std::memchr(slow + j, 1, static_cast<std::size_t>(end - j));
       if (!next) break;
       j = static_cast<const std::uint8_t*>(next) - slow;
-      if (!broken[j]) {
-        if (relaxing_) continue;  // relaxation: keep the fast pass's elastic forces, no damage
-        const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
-        dissipated += r.dissipated;
-        if (!r.broken) {
-          stored += r.stored_energy;
-          for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = r.fx[k], slot_fy[k * stride + j] = r.fy[k];
-          continue;
-        }
-        // A joint that breaks pressed shut loses its penalty energy: contact takes over from scratch.
-        dissipated += r.stored_energy;
-        joints_.broken[j] = 1;
-        local_broken.push_back(static_cast<std::int32_t>(j));
+      if (broken[j]) {
+        for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = slot_fy[k * stride + j] = 0.0;
+      } else if (!relaxing_) {  // relaxation keeps the fast pass's elastic forces: no damage
+        mine.push_back(static_cast<std::int32_t>(j));
       }
+    }
+    // Slow pass over all threads' flagged joints in round-robin chunks: damaged joints cluster in
+    // space, and so in index, which would leave one thread with all of them. Static chunks keep
+    // the energy sums the same run to run.
+#pragma omp barrier
+#pragma omp single
+    for (const auto& list : thread_slow) all_slow.insert(all_slow.end(), list.begin(), list.end());
+    std::vector<std::int32_t> local_broken;
+    const auto slow_count = static_cast<std::int64_t>(all_slow.size());
+#pragma omp for schedule(static, 16) nowait
+    for (std::int64_t i = 0; i < slow_count; ++i) {
+      const std::int32_t j = all_slow[static_cast<std::size_t>(i)];
+      const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
+      dissipated += r.dissipated;
+      if (!r.broken) {
+        stored += r.stored_energy;
+        for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = r.fx[k], slot_fy[k * stride + j] = r.fy[k];
+        continue;
+      }
+      // A joint that breaks pressed shut loses its penalty energy: contact takes over from scratch.
+      dissipated += r.stored_energy;
+      joints_.broken[j] = 1;
+      local_broken.push_back(j);
       for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = slot_fy[k * stride + j] = 0.0;
     }
 #pragma omp critical(brisance_joint_breaks)

@@ -2,6 +2,7 @@
 /// Graded meshes of a rectangle or disc with circular holes by Gmsh, and reading Gmsh files.
 #include <fmt/format.h>
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,10 +31,12 @@ std::mutex& gmsh_mutex() {
 }
 
 /// One Gmsh session (initialize … finalize), quiet, single-threaded and reproducible.
-/// Construct only while holding gmsh_mutex().
+/// Construct only while holding gmsh_mutex(). Gmsh applies General.NumThreads through
+/// omp_set_num_threads, which would leave the whole run on one thread: the session restores the
+/// caller's OpenMP thread count when it ends.
 class GmshSession {
 public:
-  GmshSession() {
+  GmshSession() : caller_threads_(omp_get_max_threads()) {
     gmsh::initialize(0, nullptr, false);  // no user gmshrc: results must not depend on it
     try {
       gmsh::option::setNumber("General.Terminal", 0);
@@ -51,9 +54,13 @@ public:
       gmsh::finalize();
     } catch (...) {  // a destructor must not throw; nothing useful to do here
     }
+    omp_set_num_threads(caller_threads_);
   }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
+
+private:
+  int caller_threads_;
 };
 
 /// Maps Gmsh node tags to their position in the getNodes arrays.

@@ -5,6 +5,7 @@
 #include "contact/contact_forces.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <string>
@@ -77,6 +78,8 @@ TEST(ContactForces, StrategiesAgreeWithSerialReference) {
   search.update(mesh.x, mesh.y, mesh.triangles);
   const ContactPairList& list = search.pair_list();
   ASSERT_GT(list.pairs.size(), 4096u);  // large enough for the threaded paths
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);  // ctest runs tests on one thread; this one checks the threaded paths
   ContactParameters parameters;
   parameters.penalty = 1e10;
   parameters.friction_angle = 0.5;
@@ -130,6 +133,7 @@ TEST(ContactForces, StrategiesAgreeWithSerialReference) {
     ASSERT_NEAR(buffers.fx[n], slots.fx[n], 1e-9 * largest);
     ASSERT_NEAR(buffers.fy[n], slots.fy[n], 1e-9 * largest);
   }
+  omp_set_num_threads(threads);
 }
 
 TEST(ContactForces, PairSlotTableFollowsThePairList) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gmsh.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -105,6 +106,14 @@ TEST(GenerateMesh, RectangleWithOneHole) {
   EXPECT_LT(near, 1.5 * sizing.size_at_holes);
   EXPECT_GT(far, 0.7 * sizing.size_max);
   EXPECT_LT(far, 1.3 * sizing.size_max);
+}
+
+// Gmsh sets its thread count through omp_set_num_threads; meshing must not leave the run on one thread.
+TEST(GenerateMesh, KeepsTheCallersOpenMPThreadCount) {
+  omp_set_num_threads(3);
+  const TriangleMesh mesh = generate_mesh({DomainShape::Kind::rectangle, 1.0, 1.0, 0.0}, {}, {0.2, 0.2});
+  EXPECT_GT(mesh.triangle_count(), 0u);
+  EXPECT_EQ(omp_get_max_threads(), 3);
 }
 
 TEST(GenerateMesh, UniformRectangleWithoutHoles) {
