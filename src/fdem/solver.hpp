@@ -191,6 +191,8 @@ private:
   std::vector<double> slot_fx_, slot_fy_;
   bool uniform_joint_strength_ = false;   ///< every joint has the same strength (no variation)
   std::vector<std::uint8_t> joint_slow_;  ///< per joint: needs the full cohesive law this step (scratch)
+  std::vector<std::vector<std::int32_t>> joint_slow_lists_;  ///< per thread: its flagged joints (scratch)
+  std::vector<std::int32_t> joint_slow_all_;                 ///< all flagged joints, thread order (scratch)
   bool owned_nodes_ = false;                 ///< triangle t has nodes 3t, 3t+1, 3t+2 (a jointed mesh)
   int gather_width_ = 3;                     ///< slots per node in the padded gather table
   std::vector<std::int32_t> gather_slots_;   ///< slot s of node i at s·N + i (padding: the last, zero slot)

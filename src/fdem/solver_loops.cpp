@@ -116,13 +116,16 @@ double Solver::joint_loop(std::int64_t step, double time) {
   const fracture::CohesiveConstants constants = joints_.constants;
   double dissipated = 0.0, stored = 0.0;
   std::vector<std::int32_t> newly_broken;
-  std::vector<std::vector<std::int32_t>> thread_slow;
-  std::vector<std::int32_t> all_slow;
+  // Scratch kept between steps: one list of flagged joints per thread, then all of them.
+  std::vector<std::vector<std::int32_t>>& thread_slow = joint_slow_lists_;
+  std::vector<std::int32_t>& all_slow = joint_slow_all_;
+  all_slow.clear();
 #pragma omp parallel reduction(+ : dissipated, stored)
   {
     const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
 #pragma omp single
-    thread_slow.assign(static_cast<std::size_t>(threads), {});
+    thread_slow.resize(static_cast<std::size_t>(threads));
+    thread_slow[static_cast<std::size_t>(thread)].clear();
     // Fast pass, vectorised, over one contiguous range per thread: penalty forces of every joint
     // as if intact and below its peaks.
     const std::int64_t begin = joint_count * thread / threads, end = joint_count * (thread + 1) / threads;

@@ -67,6 +67,13 @@ struct CohesiveTraction {
   double dissipated;   ///< plastic work of this evaluation per unit joint length, cap × flow [J/m^2]
 };
 
+/// Whether penalty tractions σ, τ of an undamaged joint lie below both peaks: σ ≤ f_t and
+/// |τ| ≤ c + max(0, −σ) tan φ. Branch-free, so that a vectorised loop can use it.
+inline bool below_peaks(double normal, double shear, const JointStrength& strength) {
+  return (normal <= strength.tensile_strength) &
+         (std::abs(shear) <= strength.cohesion + std::max(0.0, -normal) * strength.tan_friction);
+}
+
 /// The penalty tractions of an undamaged joint, when both lie below their peaks (most joints, most
 /// of the time); false when the point must go through the full law.
 inline bool elastic_traction(double opening, double slip, double inverse_length, const JointStrength& strength,
@@ -74,8 +81,7 @@ inline bool elastic_traction(double opening, double slip, double inverse_length,
   const double normal = k.normal_penalty * inverse_length * opening;
   const double shear = k.shear_penalty * inverse_length * slip;
   traction = {normal, shear, 0.0};
-  return normal <= strength.tensile_strength &&
-         std::abs(shear) <= strength.cohesion + std::max(0.0, -normal) * strength.tan_friction;
+  return below_peaks(normal, shear, strength);
 }
 
 /// Evaluates the law at opening o [m] and slip s [m] for a joint with 1/h given (the hot loop

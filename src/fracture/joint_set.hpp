@@ -105,16 +105,13 @@ struct JointFrame {
     const std::int32_t a = n[end], b = n[2 + end];
     const double dx = x[b] - x[a], dy = y[b] - y[a];
     const double opening = dx * nx + dy * ny, slip = dx * tx + dy * ty;
-    // Undamaged joints below their peaks never touch their history (a byte flag instead of 64 B
-    // of state per joint: the loop is bound by memory traffic).
-    CohesiveTraction t;
-    if (joints.damaged[j] ||
-        !elastic_traction(opening, slip, joints.inverse_length[j], joints.strength[j], joints.constants, t)) {
-      CohesiveState& state = joints.state[2 * j + end];
-      t = cohesive_traction(opening, slip, joints.inverse_length[j], state, joints.strength[j], joints.constants);
-      if (!state.pristine()) joints.damaged[j] = 1;
-      broken_points += state.fully_damaged();
-    }
+    // The full law (the solver's fast pass, elastic_joint_forces, has already taken the joints
+    // that are undamaged and below their peaks); it leaves a pristine point's history untouched.
+    CohesiveState& state = joints.state[2 * j + end];
+    const CohesiveTraction t =
+        cohesive_traction(opening, slip, joints.inverse_length[j], state, joints.strength[j], joints.constants);
+    if (!state.pristine()) joints.damaged[j] = 1;
+    broken_points += state.fully_damaged();
     // Traction on A is +(σ n + τ t): an opening pulls A towards B; B gets the opposite.
     const double fx = weight * (t.normal * nx + t.shear * tx), fy = weight * (t.normal * ny + t.shear * ty);
     result.fx[end] = fx;
@@ -145,8 +142,7 @@ struct JointFrame {
     const std::int32_t a = n[end], b = n[2 + end];
     const double dx = x[b] - x[a], dy = y[b] - y[a];
     const double normal = normal_stiffness * (dx * nx + dy * ny), shear = shear_stiffness * (dx * tx + dy * ty);
-    elastic &= (normal <= strength.tensile_strength) &
-               (std::abs(shear) <= strength.cohesion + std::max(0.0, -normal) * strength.tan_friction);
+    elastic &= below_peaks(normal, shear, strength);
     const double fxe = weight * (normal * nx + shear * tx), fye = weight * (normal * ny + shear * ty);
     fx[end * stride] = fxe;
     fy[end * stride] = fye;

@@ -36,6 +36,15 @@ contact_penalty = "78.2 GPa"
 sliding_friction_angle = 40
 )";
 
+/// Dashpots (Lysmer–Kuhlemeyer) on all four sides of a rectangle, as a [boundary] table.
+inline const char* non_reflecting_sides_toml = R"(
+[boundary]
+left = "non_reflecting"
+right = "non_reflecting"
+top = "non_reflecting"
+bottom = "non_reflecting"
+)";
+
 /// Solver built from scenario text, with its time step set from the scenario's safety factor.
 struct Case {
   io::Scenario scenario;

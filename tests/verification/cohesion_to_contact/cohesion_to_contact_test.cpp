@@ -21,16 +21,7 @@ height = 0.02
 [mesh]
 generator = "structured"
 size_max = "5 mm"
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = 200
-fracture_energy_mode_ii = 600
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
+)" + seed_001_fracture_toml + R"(
 [run]
 end_time = 1.0
 )";

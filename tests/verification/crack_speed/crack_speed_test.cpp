@@ -26,16 +26,7 @@ height = 0.1
 generator = "structured"
 size_max = "2 mm"
 diagonal = "alternating"
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = 200
-fracture_energy_mode_ii = 600
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
+)" + seed_001_fracture_toml + R"(
 [[pressure]]
 name = "pull"
 shape = "step"

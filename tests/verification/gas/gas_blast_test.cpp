@@ -36,11 +36,7 @@ size_max = "40 mm"
 )" + seed_001_fracture_toml + R"(
 [gas]
 front_speed = "200 m/s"
-[boundary]
-left = "non_reflecting"
-right = "non_reflecting"
-top = "non_reflecting"
-bottom = "non_reflecting"
+)" + non_reflecting_sides_toml + R"(
 [run]
 end_time = "0.35 ms"
 )";

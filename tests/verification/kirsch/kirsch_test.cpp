@@ -104,11 +104,7 @@ size_max = "40 mm"
 [in_situ]
 horizontal = "10 MPa"
 vertical = "30 MPa"
-[boundary]
-left = "non_reflecting"
-right = "non_reflecting"
-top = "non_reflecting"
-bottom = "non_reflecting"
+)" + non_reflecting_sides_toml + R"(
 [run]
 end_time = "1 ms"
 )");
