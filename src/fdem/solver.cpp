@@ -25,6 +25,7 @@ Solver::Solver(ModelSetup setup) : setup_(std::move(setup)) {
   build_boundary_conditions();
   build_contact();
   build_gas();
+
   compute_stable_time_step();
   time_step_ = stable_.critical * 0.5;
   // A velocity of ten P-wave speeds means strains of order ten: the run has blown up.
@@ -239,6 +240,13 @@ void Solver::step() {
   const double dt = time_step_;
   const bool energy_step = energy_requested_;
   energy_requested_ = false;
+  if (!started_) {
+    // The energy the model starts with: its kinematic bodies' velocity and any velocity field given
+    // before the first step (the lab tests start their sample in its compression rate).
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      initial_kinetic_ += 0.5 * nodes_.mass[i] * (nodes_.vx[i] * nodes_.vx[i] + nodes_.vy[i] * nodes_.vy[i]);
+    started_ = true;
+  }
   update_gas();
   apply_external_loads();
 
@@ -376,6 +384,7 @@ void Solver::step() {
     for (std::int64_t i = 0; i < node_count; ++i)
       kinetic += nodes_.mass[i] * (previous_vx_[i] * vx[i] + previous_vy_[i] * vy[i]);
     energies_.kinetic = 0.5 * kinetic;
+    energies_.initial = initial_kinetic_;
     energies_.strain = strain;
     energies_.external_work = work_total_ + 0.5 * dt * work_before;
     energies_.boundary_absorbed = absorbed_total_ + 0.5 * dt * absorbed_before;

@@ -32,10 +32,11 @@ struct Energies {
   double damping = 0.0;          ///< dissipated by element viscous damping up to t^n
   double contact_elastic = 0.0;  ///< stored in the contact penalty and friction springs at t^n
   double friction = 0.0;         ///< dissipated by Coulomb sliding up to t^n
-  /// Balance error: external work − kinetic − strain − absorbed (0 for an exact integrator).
+  double initial = 0.0;          ///< kinetic energy before the first step (moving platens, a given start)
+  /// Balance error: initial + external work − kinetic − strain − absorbed − … (0 for an exact integrator).
   double balance_error() const {
-    return external_work - kinetic - strain - boundary_absorbed - joint_stored - fracture - damping - contact_elastic -
-           friction;
+    return initial + external_work - kinetic - strain - boundary_absorbed - joint_stored - fracture - damping -
+           contact_elastic - friction;
   }
 };
 
@@ -230,6 +231,8 @@ private:
   double work_total_ = 0.0, absorbed_total_ = 0.0;  ///< cumulative to the end of the last step
   double joint_dissipated_ = 0.0;                   ///< plastic work of the joints to t^n
   double damping_total_ = 0.0;                      ///< viscous dissipation to the last step
+  double initial_kinetic_ = 0.0;                    ///< ½ Σ m v² before the first step [J/m]
+  bool started_ = false;                            ///< the first step has been taken
   double joint_stored_energy_ = 0.0;                ///< at the last joint evaluation
   Energies energies_;                               ///< sampled at the start of the last energy step
 };

@@ -8,11 +8,13 @@
 //    8.9 MPa (Table 2), and the disc must split along the loaded diameter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
 
 #include "core/error.hpp"
+#include "fdem/solver.hpp"
 #include "io/calibration.hpp"
 #include "io/scenario.hpp"
 #include "verification/verification_support.hpp"
@@ -125,6 +127,37 @@ TEST(LabTests, ElasticSlopeIsPlaneStrainModulus) {
   EXPECT_NEAR(result.youngs_modulus, 18e9, 0.02 * 18e9);
   EXPECT_NEAR(result.poisson_ratio, nu, 0.02 * nu);
   EXPECT_EQ(result.breaks.total(), 0);
+}
+
+// The platens are kinematic bodies: the drive's work, ∫ −F·v dt, counts as external work, so the
+// energy balance of a lab test closes like a blast's. An elastic sample with frictionless platens
+// (as above), closed at 0.5 m/s to 0.1 % strain: the platens' initial kinetic energy plus the work
+// equals kinetic + strain + contact + damping, to the integrator's error (without the drive's work
+// the balance would miss all of it; without the initial energy, 0.2 % of it; measured 4e-5).
+TEST(LabTests, PlatenWorkClosesTheEnergyBalance) {
+  const io::Scenario scenario = io::parse_scenario(continuum_toml, "continuum.toml");
+  io::LabTestOptions options;
+  options.sample_width = 0.02;
+  options.sample_height = 0.04;
+  options.element_size = 4e-3;
+  options.loading_speed = 0.5;
+  contact::ContactParameters frictionless;
+  frictionless.penalty = 78.2e9;
+  frictionless.friction_angle = 0.0;
+  fdem::Solver solver(io::make_uniaxial_specimen(scenario, options, frictionless).setup);
+  solver.set_time_step(0.5 * solver.stable_time_step().critical);
+  const auto steps = static_cast<int>(std::ceil(1e-3 * 0.04 / 0.5 / solver.time_step()));
+  double largest_error = 0.0;
+  for (int n = 0; n < steps; ++n) {
+    solver.request_energy();
+    solver.step();
+    largest_error = std::max(largest_error, std::abs(solver.energies().balance_error()));
+  }
+  const fdem::Energies& e = solver.energies();
+  std::printf("platen test: work %.4g J/m, strain %.4g, kinetic %.4g, largest balance error %.3g\n", e.external_work,
+              e.strain, e.kinetic, largest_error);
+  ASSERT_GT(e.strain, 0.5 * e.external_work) << "the sample should store most of the work";
+  EXPECT_LT(largest_error, 1e-3 * e.external_work);
 }
 
 TEST(LabTests, BrazilianSplitsAtSeed001Strength) {

@@ -67,6 +67,14 @@ TEST(CohesionToContact, SwitchCreatesNoEnergy) {
   ASSERT_GT(before, 0.0);
   ASSERT_GT(after, 0.0) << "the broken interface must still resist by contact";
   EXPECT_LE(after, before) << "contact energy " << after << " J/m exceeds the joints' " << before << " J/m";
+  // Bookkeeping of the handover: at the same positions, the broken interface's penalty energy is
+  // dissipated less what its faces' contact took over, so stored + dissipated equals the intact
+  // state. What remains (measured 5.0e-4 J/m, 1.2e-4 of it) is the overlap of the corner pairs
+  // across the interface, which the first contact search takes as given; booking the joints'
+  // whole energy as dissipated instead would leave the contact's 3.75 J/m (87 %).
+  const double dissipated = broken.c.solver.energies().fracture;
+  EXPECT_NEAR(after + dissipated, before, 1e-3 * before)
+      << "contact " << after << " J/m + fracture " << dissipated << " J/m vs joints " << before << " J/m";
   std::printf("interface energy: intact joints %.4g J/m, contact after the break %.4g J/m\n", before, after);
 
   // The blocks then spring apart, and the 216 MPa interface stress reflects as tension far above
