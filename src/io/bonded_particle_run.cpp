@@ -19,6 +19,7 @@
 #include "dem/bonded_particle_model.hpp"
 #include "dem/boundary_layer.hpp"
 #include "dem/fragments.hpp"
+#include "dem/hole_carving.hpp"
 #include "dem/hole_pressure.hpp"
 #include "io/particle_output.hpp"
 #include "io/progress.hpp"
@@ -147,14 +148,17 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
   write_text(out / "scenario.toml", scenario.toml_text);
   const BondedParticleSpec& spec = scenario.bonded_particles.value();
   const dem::PackingParameters packing_input = packing_parameters(scenario, spec);
+  // With carved holes the packing is made, and cached, without them (dem/hole_carving.hpp).
+  dem::PackingParameters genesis_input = packing_input;
+  if (spec.carve_holes) genesis_input.holes.clear();
 
   // The packing: from the cache when it holds this one, else made and cached.
-  const std::filesystem::path cache = packing_cache_file(out, packing_input);
+  const std::filesystem::path cache = packing_cache_file(out, genesis_input);
   std::optional<dem::Packing> packing;
   std::string cache_note;
   const auto packing_start = clock::now();
   try {
-    packing = dem::read_packing(cache, packing_input);
+    packing = dem::read_packing(cache, genesis_input);
   } catch (const InputError& error) {
     cache_note = fmt::format("unreadable cache file replaced ({})", error.what());
   }
@@ -162,8 +166,8 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
   if (!packing) {
     if (options.progress)
       fmt::print(stderr, "brisance: making a packing of about {} disks (cached as {})\n",
-                 expected_particle_count(packing_input), cache.string());
-    packing = dem::generate_packing(packing_input);
+                 expected_particle_count(genesis_input), cache.string());
+    packing = dem::generate_packing(genesis_input);
     try {
       std::filesystem::create_directories(cache.parent_path());
       dem::write_packing(cache, *packing);
@@ -172,6 +176,7 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
     }
   }
   const double packing_seconds = std::chrono::duration<double>(clock::now() - packing_start).count();
+  if (spec.carve_holes) packing = dem::carve_holes(*packing, packing_input.holes);
 
   dem::BondedParticleModel model(packing->particles, spec.parameters);
   model.install_bonds(dem::bond_gap_tolerance(model.particles()));
@@ -204,7 +209,8 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
                         {"genesis_steps", packing->steps},
                         {"locked_in_stress", packing->locked_in_stress},
                         {"force_ratio", packing->force_ratio},
-                        {"rattlers", packing->rattlers}};
+                        {"rattlers", packing->rattlers},
+                        {"holes", spec.carve_holes ? "carved" : "walls"}};
   if (!cache_note.empty()) summary["packing"]["note"] = cache_note;
 
   // Hole charges on the lining disks.

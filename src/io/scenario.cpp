@@ -84,6 +84,7 @@ BondedParticleSpec read_bonded_particles(const ScenarioDocument& document, const
   const std::int64_t seed = b.integer("seed");
   if (seed < 0) b.fail("seed", "'seed' must not be negative");
   spec.seed = static_cast<std::uint64_t>(seed);
+  spec.carve_holes = b.string("holes") == "carved";
   dem::DemParameters& parameters = spec.parameters;
   parameters.contact.youngs_modulus = positive(b, "contact_modulus");
   parameters.contact.stiffness_ratio = positive(b, "contact_stiffness_ratio");

@@ -78,6 +78,10 @@ struct BondedParticleSpec {
   double radius_max = 0.0;   ///< [m]
   double porosity = 0.16;    ///< target 2D porosity [-]
   std::uint64_t seed = 4;    ///< of the packing's random draws
+  /// holes = "carved": the packing is made without the holes and they are cut out after
+  /// (dem/hole_carving.hpp), so that one cached packing serves every hole layout; "walls": made
+  /// around rigid hole walls.
+  bool carve_holes = false;
   /// Contact, bond, local damping; time_step_safety is [run]'s.
   dem::DemParameters parameters;
 };

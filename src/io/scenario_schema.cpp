@@ -108,6 +108,10 @@ ParameterSchema make_schema() {
                                                                 "count; the assembly settles where it jams, ~0.16)");
   s.declare({"bonded_particles.seed", K::integer, D::dimensionless, "4",
              "random seed of the packing's radii and positions (the packing is cached by a hash of its inputs)", {}});
+  text("bonded_particles.holes", "walls", "how holes enter the packing: walls, packed around rigid hole walls (smooth "
+                                          "walls, a packing per hole layout); carved, the disks inside each hole deleted "
+                                          "from a packing of the whole domain (PFC practice: one cached packing serves "
+                                          "every layout of a study)", {"walls", "carved"});
   number("bonded_particles.contact_modulus", D::pressure, "54 GPa", "effective modulus of the linear contacts E_c: "
                                                                     "k_n = 2 min(R_A,R_B) t E_c/(R_A+R_B) (Table 3)");
   number("bonded_particles.contact_stiffness_ratio", D::dimensionless, "1", "contact k_n/k_s (Table 3: 1)");

@@ -186,12 +186,33 @@ Study load_study(const std::filesystem::path& file) {
     if (axis.keys.empty()) fail(file, axis_table->source(), fmt::format("axis '{}' sets no keys", axis.name));
     const toml::array* values = axis_table->get("values") ? axis_table->get("values")->as_array() : nullptr;
     if (!values || values->empty()) fail(file, axis_table->source(), fmt::format("axis '{}' needs 'values'", axis.name));
+    const toml::node* per_key_node = axis_table->get("per_key");
+    if (per_key_node && !per_key_node->is_boolean()) fail(file, per_key_node->source(), "'per_key' must be true or false");
+    const bool per_key = per_key_node && per_key_node->as_boolean()->get();
     for (const toml::node& value : *values) {
+      if (per_key) {
+        // One array per value, its k-th entry for the k-th key (e.g. each hole's own x).
+        const toml::array* entries = value.as_array();
+        if (!entries || entries->size() != axis.keys.size())
+          fail(file, value.source(), fmt::format("axis '{}' has per_key = true: each value must be an array of {} entries, "
+                                                 "one per key", axis.name, axis.keys.size()));
+        std::vector<std::string> texts;
+        for (const toml::node& entry : *entries) {
+          texts.push_back(value_text(entry));
+          if (texts.back().empty()) fail(file, entry.source(), "values must be strings, numbers or booleans");
+        }
+        axis.key_values.push_back(texts);
+        axis.values.push_back(fmt::format("{}", fmt::join(texts, ", ")));
+        axis.labels.push_back(axis.values.back());
+        continue;
+      }
       const std::string text = value_text(value);
       if (text.empty()) fail(file, value.source(), "values must be strings, numbers or booleans");
       axis.values.push_back(text);
       axis.labels.push_back(value.is_string() ? value.as_string()->get() : text);
     }
+    if (per_key && !axis_table->get("labels"))
+      fail(file, axis_table->source(), fmt::format("axis '{}' has per_key = true and needs 'labels'", axis.name));
     const std::vector<std::string> labels = strings(file, *axis_table, "labels", false);
     if (!labels.empty()) {
       if (labels.size() != axis.values.size())
@@ -240,7 +261,8 @@ std::vector<StudyRun> study_runs(const Study& study) {
         StudyRun next = run;
         next.name += (next.name.empty() ? "" : "__") + axis.name + "=" + slug(axis.labels[v]);
         next.index.push_back(v);
-        for (const std::string& key : axis.keys) next.overrides.push_back(key + "=" + axis.values[v]);
+        for (std::size_t k = 0; k < axis.keys.size(); ++k)
+          next.overrides.push_back(axis.keys[k] + "=" + (axis.key_values.empty() ? axis.values[v] : axis.key_values[v][k]));
         expanded.push_back(std::move(next));
       }
     runs = std::move(expanded);

@@ -24,6 +24,13 @@
 ///     values = [false, true]
 ///     labels = ["with gas", "without gas"]   # optional, for tables and legends
 ///
+///     [[study.vary]]                   # per_key: each value gives every key its own entry
+///     name = "spacing"
+///     keys = ["hole[0].x", "hole[1].x"]
+///     per_key = true
+///     values = [["-1 m", "1 m"], ["-1.5 m", "1.5 m"]]
+///     labels = ["S = 2 m", "S = 3 m"]  # required with per_key
+///
 ///     [study.ratio]                    # optional; [[study.ratio]] for several
 ///     name = "PIF"
 ///     vary = "gas"
@@ -55,6 +62,8 @@ struct StudyAxis {
   std::vector<std::string> keys;
   std::vector<std::string> values;  ///< TOML text, e.g. "\"10 MPa\"", "true", "0.5"
   std::vector<std::string> labels;  ///< one per value
+  /// With per_key = true: per value, the TOML text for each key in order (values then holds them joined).
+  std::vector<std::vector<std::string>> key_values;
 };
 
 /// The ratio of a metric between two values of one axis, for every combination of the others.

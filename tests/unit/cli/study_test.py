@@ -181,6 +181,31 @@ class StudyTest(unittest.TestCase):
         second = read_rows(self.tmp / "second" / "study.csv")
         self.assertEqual(first, second)
 
+    def test_per_key_values(self):
+        """An axis with per_key = true gives each key its own entry of the value (each hole its own x)."""
+        study = (STUDY.split("[[study.vary]]")[0] + '''
+[[study.vary]]
+name = "place"
+keys = ["hole[0].x", "hole[0].y"]
+per_key = true
+values = [["0 mm", "0 mm"], ["20 mm", "-10 mm"]]
+labels = ["centre", "moved"]
+''')
+        (self.tmp / "per_key.toml").write_text(study)
+        result = brisance("study", "per_key.toml", "-o", "per_key", "--set", "run.end_time=0.01 ms", cwd=self.tmp)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        rows = read_rows(self.tmp / "per_key" / "study.csv")
+        self.assertEqual([r["place"] for r in rows], ["centre", "moved"])
+        as_run = (self.tmp / "per_key" / "runs" / rows[1]["run"] / "scenario.toml").read_text()
+        self.assertIn("x = '20 mm'", as_run)
+        self.assertIn("y = '-10 mm'", as_run)
+        bad = study.replace('["20 mm", "-10 mm"]', '["20 mm"]')
+        (self.tmp / "bad_per_key.toml").write_text(bad)
+        result = brisance("study", "bad_per_key.toml", "-o", "bad", cwd=self.tmp)
+        self.assertEqual(result.returncode, EXIT_BAD_INPUT, result.stderr)
+        self.assertIn("bad_per_key.toml", result.stderr)
+        self.assertIn("one per key", result.stderr)
+
     def test_bad_study_files(self):
         cases = {
             "unknown key": (STUDY.replace("parallel = 2", "paralel = 2"), "paralel"),

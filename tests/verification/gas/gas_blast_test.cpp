@@ -6,7 +6,9 @@
 //    front carry the same pressure (one connected group);
 //  * the energy balance still closes: the gas's work on the faces counts as external work
 //    (without it the balance would be off by the gas work, about 2 % of the pulse's work here);
-//  * a lined hole puts no gas into its cracks.
+//  * a lined hole puts no gas into its cracks;
+//  * the gas sees the same hole volume wherever the model lies: the volume of a cracked wall is
+//    taken about the hole's own centre, not the origin.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -72,6 +74,33 @@ TEST(GasBlast, LinerKeepsTheGasOut) {
   ASSERT_NE(gas, nullptr);
   EXPECT_EQ(gas->hole_pressure()[0], 0.0);
   EXPECT_TRUE(std::all_of(gas->joint_pressure().begin(), gas->joint_pressure().end(), [](double p) { return p == 0.0; }));
+}
+
+TEST(GasBlast, HoleVolumeDoesNotDependOnWhereTheModelLies) {
+  // Once cracks open at the wall its edges no longer close a polygon, and an area summed over
+  // triangles from a far point is off by that point's distance times the openings: at 40 m and a
+  // 0.1 mm opening, 4e-3 m2, half the hole. Moving every node by 40 m must change nothing but
+  // rounding (positions ~40 m against displacements ~1e-5 m keep ~10 significant digits).
+  const io::Scenario scenario = io::parse_scenario(blast(false), "verification.toml");
+  auto run = [&](double shift_x, double shift_y) {
+    mesh::TriangleMesh mesh = io::build_mesh(scenario);
+    for (double& x : mesh.x) x += shift_x;
+    for (double& y : mesh.y) y += shift_y;
+    fdem::Solver solver(io::build_model(scenario, std::move(mesh)));
+    solver.set_time_step(scenario.run.time_step_safety * solver.stable_time_step().critical);
+    while (solver.time() < scenario.run.end_time) solver.step();
+    const gas::GasModel* gas = solver.gas();
+    return std::pair{gas->hole_pressure()[0], gas->hole_gas_volume()[0]};
+  };
+  const auto [pressure, volume] = run(0.0, 0.0);
+  const auto [moved_pressure, moved_volume] = run(40.0, -30.0);
+  std::printf("hole volume %.6g m2 at the origin, %.6g m2 moved; pressure %.6g, %.6g MPa\n", volume, moved_volume,
+              pressure / 1e6, moved_pressure / 1e6);
+  ASSERT_GT(pressure, 0.0);
+  EXPECT_GT(volume, M_PI * 0.05 * 0.05) << "the cracks and the pulse have widened the hole";
+  // 1 %: rounding at 40 m may break a joint a step earlier; the origin-centred area was off by ~50 %.
+  EXPECT_NEAR(moved_volume, volume, 1e-2 * volume);
+  EXPECT_NEAR(moved_pressure, pressure, 1e-2 * pressure);
 }
 
 }  // namespace
