@@ -85,6 +85,7 @@ BondedParticleSpec read_bonded_particles(const ScenarioDocument& document, const
   if (seed < 0) b.fail("seed", "'seed' must not be negative");
   spec.seed = static_cast<std::uint64_t>(seed);
   spec.carve_holes = b.string("holes") == "carved";
+  if (b.has("packing_modulus")) spec.packing_modulus = positive(b, "packing_modulus");
   dem::DemParameters& parameters = spec.parameters;
   parameters.contact.youngs_modulus = positive(b, "contact_modulus");
   parameters.contact.stiffness_ratio = positive(b, "contact_stiffness_ratio");
@@ -334,7 +335,7 @@ dem::PackingParameters packing_parameters(const Scenario& scenario, const Bonded
   packing.radius_max = spec.radius_max;
   packing.porosity = spec.porosity;
   packing.density = scenario.rock.density;
-  packing.contact_modulus = spec.parameters.contact.youngs_modulus;
+  packing.contact_modulus = spec.packing_modulus.value_or(spec.parameters.contact.youngs_modulus);
   packing.seed = spec.seed;
   return packing;
 }

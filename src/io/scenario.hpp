@@ -82,6 +82,10 @@ struct BondedParticleSpec {
   /// (dem/hole_carving.hpp), so that one cached packing serves every hole layout; "walls": made
   /// around rigid hole walls.
   bool carve_holes = false;
+  /// Contact modulus of the genesis [Pa]; unset = the material's contact_modulus. It sets only
+  /// the tiny locked-in overlaps (~2 R sigma_0 / E), so one value across a study lets one packing
+  /// serve materials of different stiffness.
+  std::optional<double> packing_modulus;
   /// Contact, bond, local damping; time_step_safety is [run]'s.
   dem::DemParameters parameters;
 };

@@ -112,6 +112,9 @@ ParameterSchema make_schema() {
                                           "walls, a packing per hole layout); carved, the disks inside each hole deleted "
                                           "from a packing of the whole domain (PFC practice: one cached packing serves "
                                           "every layout of a study)", {"walls", "carved"});
+  number("bonded_particles.packing_modulus", D::pressure, std::nullopt,
+         "contact modulus during the packing's genesis (default: contact_modulus); it sets only the locked-in "
+         "overlaps, so giving one value across a study or calibration lets one cached packing serve them all");
   number("bonded_particles.contact_modulus", D::pressure, "54 GPa", "effective modulus of the linear contacts E_c: "
                                                                     "k_n = 2 min(R_A,R_B) t E_c/(R_A+R_B) (Table 3)");
   number("bonded_particles.contact_stiffness_ratio", D::dimensionless, "1", "contact k_n/k_s (Table 3: 1)");
