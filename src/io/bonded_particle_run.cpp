@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "io/run_files.hpp"
+#include "io/blast_output.hpp"
 #include "dem/bonded_particle_model.hpp"
 #include "dem/boundary_layer.hpp"
 #include "dem/fragments.hpp"
@@ -346,6 +347,7 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
                             {"largest_mass_fraction", fragments.largest_mass_fraction()},
                             {"total_mass", fragments.total_mass}};
     write_particle_fragments_csv(fragments, out / "fragments.csv");
+    summary["blast"] = write_blast_metrics(scenario, shape, reference, model.bonds(), fragments, packing->porosity, out);
     summary["fracture"] = bond_fracture_summary(model.bonds());
     write_particles_vtu(model, reference, packing->porosity, out / "particles.vtu");
     write_bonds_vtu(model, reference, out / "bonds.vtu");

@@ -316,6 +316,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
         boundary.fail(side, "a roller on the outer circle of a disc is not supported by bonded_particles (use "
                             "fixed, free or non_reflecting)");
   }
+  scenario.blast = read_blast_spec(document, scenario);
   scenario.toml_text = document.to_toml();
   return scenario;
 }

@@ -14,6 +14,7 @@
 #include "explosive/chapman_jouguet.hpp"
 #include "fdem/model_setup.hpp"
 #include "insitu/far_field.hpp"
+#include "io/blast_spec.hpp"
 #include "io/parameters.hpp"
 #include "mesh/mesh_generator.hpp"
 
@@ -89,6 +90,7 @@ struct Scenario {
   SolverMethod method = SolverMethod::fdem;  ///< [solver] method
   /// With method = bonded_particles: the packing and micro-parameters ([rock] gives only the density).
   std::optional<BondedParticleSpec> bonded_particles;
+  BlastSpec blast;                          ///< [blast]: how the bonded-particle blast metrics read the layout
   /// Tables and keys present in the file that the chosen method does not read (e.g. "mesh" and
   /// "rock.youngs_modulus" for bonded particles); summary.json lists them as "ignored".
   std::vector<std::string> ignored;

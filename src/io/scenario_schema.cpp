@@ -195,6 +195,15 @@ ParameterSchema make_schema() {
   number("run.output_interval", D::time, std::nullopt, "time between field snapshots (default: end_time/20)");
   number("run.energy_interval", D::time, std::nullopt, "time between energy.csv rows (default: end_time/1000)");
 
+  // Blast metrics of the bonded-particle engine (dem/blast_metrics.hpp, docs/bonded_particles.md).
+  text("blast.free_face", std::nullopt, "side of the rectangle that is the free face (its [boundary] must be free; "
+                                        "default: the free side nearest the charged holes)",
+       {"left", "right", "top", "bottom"});
+  number("blast.powder_size", D::length, std::nullopt, "fragments of a smaller equivalent diameter sqrt(4 A/pi), A "
+                                                       "their rock area, are powder (default: 3 mean disk diameters)");
+  number("blast.oversize_size", D::length, std::nullopt, "fragments of a larger equivalent diameter are oversize "
+                                                         "(default: half the burden)");
+
   text("probe[].name", std::nullopt, "probe name (column prefix in probes.csv)");
   number("probe[].x", D::length, std::nullopt, "x of the material point");
   number("probe[].y", D::length, std::nullopt, "y of the material point");

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/blast_output.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "io/line_plot.hpp"
+#include "io/run_files.hpp"
+
+namespace brisance::io {
+namespace {
+
+nlohmann::json optional_json(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+/// passing.png: P(d) as steps over log10(d / 1 mm), with the two thresholds as vertical lines.
+void write_passing_png(const dem::BlastMetrics& metrics, const std::string& title, const std::filesystem::path& file) {
+  LinePlot plot;
+  plot.title = title;
+  plot.x_label = "fragment size d, log10(d / 1 mm)";
+  plot.y_label = "mass passing [%]";
+  PlotSeries curve{"blasted zone", {}, {}};
+  double previous = 0.0;
+  for (const dem::PassingPoint& point : metrics.passing) {
+    const double x = std::log10(point.size * 1e3);
+    curve.x.insert(curve.x.end(), {x, x});
+    curve.y.insert(curve.y.end(), {previous * 100.0, point.passing * 100.0});
+    previous = point.passing;
+  }
+  plot.series.push_back(std::move(curve));
+  for (const auto& [name, size] : {std::pair{"powder size", metrics.powder_size}, std::pair{"oversize size", metrics.oversize_size}}) {
+    const double x = std::log10(size * 1e3);
+    plot.series.push_back({fmt::format("{} {:.3g} mm", name, size * 1e3), {x, x}, {0.0, 100.0}});
+  }
+  write_line_plot(file, plot);
+}
+
+}  // namespace
+
+std::vector<dem::BlastHole> charged_holes(const Scenario& scenario) {
+  std::vector<dem::BlastHole> holes;
+  for (const HoleSpec& hole : scenario.holes)
+    if (!hole.charge.empty()) holes.push_back({hole.geometry.x, hole.geometry.y, 0.5 * hole.geometry.diameter});
+  return holes;
+}
+
+dem::BlastGeometry scenario_blast_geometry(const Scenario& scenario, const dem::PackingShape& shape) {
+  std::vector<bool> free_sides(std::size(dem::rectangle_side_names), false);
+  std::int32_t requested = -1;
+  for (std::size_t side = 0; side < free_sides.size(); ++side) {
+    const std::string name = dem::rectangle_side_names[side];
+    for (const auto& [boundary, kind] : scenario.boundaries)
+      if (boundary == name) free_sides[side] = kind == fdem::BoundaryKind::free;
+    if (scenario.blast.free_face == name) requested = static_cast<std::int32_t>(side);
+  }
+  return dem::blast_geometry(shape, charged_holes(scenario), free_sides, requested);
+}
+
+nlohmann::json write_blast_metrics(const Scenario& scenario, const dem::PackingShape& shape,
+                                   const dem::ParticleSet& reference, const dem::BondSet& bonds,
+                                   const dem::ParticleFragments& fragments, double porosity,
+                                   const std::filesystem::path& folder) {
+  const dem::BlastGeometry geometry = scenario_blast_geometry(scenario, shape);
+  const dem::BlastMetrics metrics =
+      dem::blast_metrics(reference, bonds, fragments, porosity, charged_holes(scenario), geometry,
+                         {scenario.blast.powder_size.value_or(0.0), scenario.blast.oversize_size.value_or(0.0), 0.0});
+
+  CsvFile passing(folder / "passing.csv");
+  passing.row("size,passing\n");
+  for (const dem::PassingPoint& point : metrics.passing) passing.row(fmt::format("{:.9e},{:.9e}\n", point.size, point.passing));
+  if (!metrics.passing.empty())
+    write_passing_png(metrics, fmt::format("{} - fragment sizes of the blasted zone", scenario.name), folder / "passing.png");
+
+  nlohmann::json blast;
+  const bool defined = geometry.valid();
+  blast["free_face"] = defined ? nlohmann::json(dem::rectangle_side_names[geometry.free_side]) : nlohmann::json(nullptr);
+  if (defined) {
+    blast["free_face_rule"] = geometry.free_face_rule;
+    blast["hole_row"] = {{"x", geometry.row.point_x},
+                         {"y", geometry.row.point_y},
+                         {"direction_x", geometry.row.direction_x},
+                         {"direction_y", geometry.row.direction_y},
+                         {"holes", charged_holes(scenario).size()}};
+    blast["burden"] = geometry.burden;
+    blast["spacing"] = geometry.spacing;
+  }
+  blast["back_break"] = optional_json(metrics.back_break);
+  blast["powder_size"] = metrics.powder_size;
+  blast["powdered_area"] = metrics.powdered_area;
+  blast["oversize_size"] = metrics.oversize_fraction ? nlohmann::json(metrics.oversize_size) : nlohmann::json(nullptr);
+  blast["oversize_fraction"] = optional_json(metrics.oversize_fraction);
+  for (const auto& [key, fraction] : {std::pair{"d10", 0.1}, std::pair{"d50", 0.5}, std::pair{"d80", 0.8}})
+    blast[key] = optional_json(dem::passing_size(metrics.passing, fraction));
+  blast["zone"] = {{"mass", metrics.zone_mass},
+                   {"particles", metrics.zone_particles},
+                   {"lateral_margin", metrics.zone_lateral_margin}};
+  blast["cracks"] = {{"broken_bonds", metrics.broken_bonds},
+                     {"connected_to_holes", metrics.connected_cracks},
+                     {"cell_size", metrics.cell_size}};
+  blast["unbonded_particles"] = metrics.unbonded_particles;
+  if (!metrics.problem.empty()) blast["reason"] = metrics.problem;
+  return blast;
+}
+
+}  // namespace brisance::io
