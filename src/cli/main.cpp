@@ -4,12 +4,15 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <fstream>
 #include <iostream>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "io/bonded_calibration.hpp"
 #include "io/calibration.hpp"
 #include "io/scenario.hpp"
 #include "io/simulation.hpp"
@@ -23,8 +26,9 @@ int code(ExitCode exit_code) { return static_cast<int>(exit_code); }
 
 /// What `brisance calibrate` was asked for, as written on the command line.
 struct CalibrateArguments {
-  std::string output, tests = "ucs,brazilian", element_size = "1 mm", speed = "0.1", target;
-  int iterations = 4;
+  std::string output, tests = "ucs,brazilian", element_size = "1 mm", speed, target, sample_width;
+  int iterations = 0;  ///< 0: the engine's default (FDEM 4, bonded particles 6)
+  bool fdem_only_options = false;  ///< --element-size or a perturbation given
   double perturbation = brisance::io::LabTestOptions{}.ucs_mesh_perturbation;
   double disc_perturbation = brisance::io::LabTestOptions{}.brazilian_mesh_perturbation;
 };
@@ -37,28 +41,42 @@ double option_quantity(const std::string& option, const std::string& text, brisa
   return *value;
 }
 
-/// `brisance calibrate`: run the laboratory tests once, or search the micro-parameters for --target.
-int calibrate(const brisance::io::Scenario& scenario, const CalibrateArguments& arguments, int threads) {
-  namespace io = brisance::io;
-  io::LabTestOptions options;
-  options.element_size = option_quantity("--element-size", arguments.element_size, brisance::Dimension::length);
-  options.loading_speed = option_quantity("--speed", arguments.speed, brisance::Dimension::velocity);
-  options.ucs_mesh_perturbation = arguments.perturbation;
-  options.brazilian_mesh_perturbation = arguments.disc_perturbation;
-  options.threads = threads;
-  options.progress = true;
-  options.output_folder = arguments.output.empty() ? std::filesystem::path("results") / (scenario.name + "_calibration")
-                                                   : std::filesystem::path(arguments.output);
-  io::LabTestSelection tests{false, false};
-  for (std::size_t start = 0; start <= arguments.tests.size();) {
-    const std::size_t end = std::min(arguments.tests.find(',', start), arguments.tests.size());
-    const std::string name = arguments.tests.substr(start, end - start);
+/// The tests named by --tests ("ucs,brazilian").
+brisance::io::LabTestSelection test_selection(const std::string& text) {
+  brisance::io::LabTestSelection tests{false, false};
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string name = text.substr(start, end - start);
     start = end + 1;
     if (name == "ucs") tests.uniaxial = true;
     else if (name == "brazilian") tests.brazilian = true;
     else if (!name.empty()) throw brisance::InputError(fmt::format("--tests: unknown test '{}' (ucs, brazilian)", name));
   }
   if (!tests.uniaxial && !tests.brazilian) throw brisance::InputError("--tests: name at least one of ucs, brazilian");
+  return tests;
+}
+
+/// `brisance calibrate` of a bonded-particle scenario: the tests of src/dem/lab_tests.hpp once
+/// with its micro-parameters, or the search for --target (io/bonded_calibration.hpp).
+int calibrate_particles(const brisance::io::Scenario& scenario, const CalibrateArguments& arguments, int threads);
+
+/// `brisance calibrate`: run the laboratory tests once, or search the micro-parameters for --target.
+int calibrate(const brisance::io::Scenario& scenario, const CalibrateArguments& arguments, int threads) {
+  namespace io = brisance::io;
+  io::LabTestOptions options;
+  options.element_size = option_quantity("--element-size", arguments.element_size, brisance::Dimension::length);
+  options.loading_speed = option_quantity("--speed", arguments.speed.empty() ? "0.1" : arguments.speed, brisance::Dimension::velocity);
+  if (!arguments.sample_width.empty()) {
+    options.sample_width = options.disc_diameter = option_quantity("--sample-width", arguments.sample_width, brisance::Dimension::length);
+    options.sample_height = 2.0 * options.sample_width;
+  }
+  options.ucs_mesh_perturbation = arguments.perturbation;
+  options.brazilian_mesh_perturbation = arguments.disc_perturbation;
+  options.threads = threads;
+  options.progress = true;
+  options.output_folder = arguments.output.empty() ? std::filesystem::path("results") / (scenario.name + "_calibration")
+                                                   : std::filesystem::path(arguments.output);
+  const io::LabTestSelection tests = test_selection(arguments.tests);
   const io::CalibrationTargets targets = io::parse_calibration_targets(arguments.target);
   options.target_ucs = targets.ucs;
   options.target_bts = targets.bts;
@@ -71,7 +89,7 @@ int calibrate(const brisance::io::Scenario& scenario, const CalibrateArguments& 
     fmt::print("results written to {}\n", options.output_folder.string());
     return 0;
   }
-  const auto history = io::calibrate(scenario, options, targets, tests, arguments.iterations, 0.02,
+  const auto history = io::calibrate(scenario, options, targets, tests, arguments.iterations > 0 ? arguments.iterations : 4, 0.02,
                                      [&](int iteration, const io::CalibrationIteration& step) {
                                        fmt::print("\n## iteration {}: E = {:.4g} GPa, nu = {:.4g}", iteration,
                                                   step.scenario.rock.youngs_modulus / 1e9, step.scenario.rock.poisson_ratio);
@@ -97,6 +115,80 @@ int calibrate(const brisance::io::Scenario& scenario, const CalibrateArguments& 
   fmt::print("\n{} within {:.0f} % after {} iteration(s); parameters in {}/calibrated.toml\n",
              best->worst_error <= 0.02 ? "converged" : "NOT converged", 2.0, history.size(), options.output_folder.string());
   return best->worst_error <= 0.02 ? 0 : code(ExitCode::failure);
+}
+
+int calibrate_particles(const brisance::io::Scenario& scenario, const CalibrateArguments& arguments, int threads) {
+  namespace io = brisance::io;
+  if (arguments.fdem_only_options)
+    throw brisance::InputError("--element-size, --perturbation and --disc-perturbation are FDEM options; the disks' sizes "
+                               "come from [bonded_particles] radius_min and radius_max (e.g. --set bonded_particles.radius_min=1mm)");
+  io::BondedLabOptions options;
+  options.threads = threads;
+  if (!arguments.speed.empty()) options.closing_speed = option_quantity("--speed", arguments.speed, brisance::Dimension::velocity);
+  if (!arguments.sample_width.empty()) {
+    options.sample_width = options.disc_diameter = option_quantity("--sample-width", arguments.sample_width, brisance::Dimension::length);
+    options.sample_height = options.sample_width * 110.0 / 54.0;  // seed 004's aspect ratio
+  }
+  const io::LabTestSelection tests = test_selection(arguments.tests);
+  options.uniaxial = tests.uniaxial;
+  options.brazilian = tests.brazilian;
+  options.progress = true;
+  const std::filesystem::path folder = arguments.output.empty() ? std::filesystem::path("results") / (scenario.name + "_calibration")
+                                                                : std::filesystem::path(arguments.output);
+  options.output_folder = folder;
+  const io::CalibrationTargets targets = io::parse_calibration_targets(arguments.target);
+  if ((targets.youngs_modulus || targets.poisson_ratio || targets.ucs) && !tests.uniaxial)
+    throw brisance::InputError("calibrate: targets E, nu and UCS need the ucs test (--tests ucs,...)");
+  if (targets.bts && !tests.brazilian) throw brisance::InputError("calibrate: target BTS needs the brazilian test (--tests ...,brazilian)");
+  // Seed 004 Table 1 is the reference of its limestone (density 2500 kg/m3), whatever micro-parameters it is tried with.
+  const bool seed_004 = std::abs(scenario.rock.density - 2500.0) < 1e-6 * 2500.0;
+  options.reference = !targets.empty() ? targets : seed_004 ? io::seed_004_properties() : io::MacroProperties{};
+  options.reference_name = !targets.empty() ? "target" : seed_004 ? "seed 004 Table 1" : "reference";
+  const io::BondedParticleSpec& spec = *scenario.bonded_particles;
+  const io::BondedLabSamples samples = io::bonded_lab_samples(scenario, options);
+
+  if (targets.empty()) {
+    const io::BondedLabResult result = io::run_bonded_lab_tests(samples, spec.parameters, options);
+    io::write_bonded_calibration_report(folder, result, spec.parameters, options.reference, options.reference_name);
+    fmt::print("{}", io::bonded_calibration_markdown(result, options.reference, options.reference_name));
+    fmt::print("results written to {}\n", folder.string());
+    return 0;
+  }
+  // Each iteration writes into iteration_N/; the best one's results are the report's.
+  std::vector<io::BondedLabResult> results;
+  auto measure = [&](const brisance::dem::DemParameters& parameters) {
+    io::BondedLabOptions run_options = options;
+    run_options.output_folder = folder / fmt::format("iteration_{}", results.size() + 1);
+    results.push_back(io::run_bonded_lab_tests(samples, parameters, run_options));
+    return io::measured_properties(results.back());
+  };
+  constexpr double tolerance = 0.02;
+  const auto history = io::search_bonded_parameters(
+      spec.parameters, targets, arguments.iterations > 0 ? arguments.iterations : 6, tolerance, measure,
+      [&](int iteration, const io::BondedIteration& step) {
+        const brisance::dem::DemParameters& p = step.parameters;
+        fmt::print("\n## iteration {}: E_c = {:.4g} GPa, E_bar = {:.4g} GPa, kratio = {:.4g}, sigma_c = {:.4g} MPa, c = {:.4g} MPa "
+                   "(worst deviation {:.1f} %)\n\n",
+                   iteration, p.contact.youngs_modulus / 1e9, p.bond.youngs_modulus / 1e9, p.contact.stiffness_ratio,
+                   p.bond.tensile_strength / 1e6, p.bond.shear_strength / 1e6, 100.0 * step.worst_error);
+        fmt::print("{}", io::bonded_calibration_markdown(results.back(), targets, "target"));
+        std::fflush(stdout);
+      });
+  const auto best = std::min_element(history.begin(), history.end(),
+                                     [](const auto& a, const auto& b) { return a.worst_error < b.worst_error; });
+  const io::BondedLabResult& best_result = results[static_cast<std::size_t>(best - history.begin())];
+  io::write_bonded_calibration_report(folder, best_result, best->parameters, targets, "target", history);
+  std::ofstream snippet(folder / "calibrated.toml");
+  snippet << fmt::format("# brisance calibrate (bonded particles), iteration {} of {} ({:g} x {:g} mm sample, {:g} mm disc): "
+                         "worst deviation {:.1f} % from the targets {}\n",
+                         best - history.begin() + 1, history.size(), 1e3 * options.sample_width, 1e3 * options.sample_height,
+                         1e3 * options.disc_diameter, 100.0 * best->worst_error, arguments.target)
+          << io::calibrated_bonded_toml(spec, best->parameters);
+  if (!snippet) throw brisance::Error(ExitCode::failure, "cannot write calibrated.toml");
+  const bool converged = best->worst_error <= tolerance;
+  fmt::print("\n{} within {:.0f} % after {} iteration(s); parameters in {}/calibrated.toml\n",
+             converged ? "converged" : "NOT converged", 100.0 * tolerance, history.size(), folder.string());
+  return converged ? 0 : code(ExitCode::failure);
 }
 
 }  // namespace
@@ -129,14 +221,21 @@ int main(int argc, char** argv) {
 
   CalibrateArguments calibration;
   auto* calibrate_command = app.add_subcommand(
-      "calibrate", "numerical UCS and Brazilian tests of the scenario's rock (seed 001 section 3); with --target, "
-                   "search E, nu and the joint strengths (f_t and c, with the fracture energies as strength²) that "
-                   "reproduce the targets");
-  calibrate_command->add_option("scenario", scenario_file, "scenario file (.toml): its [rock] and [fracture] are tested")->required();
+      "calibrate", "numerical UCS and Brazilian tests of the scenario's rock (FDEM: seed 001 section 3; bonded "
+                   "particles: seed 004 section 3); with --target, search the micro-parameters that reproduce the targets "
+                   "(FDEM: E, nu, f_t and c, with the fracture energies as strength²; bonded particles: E_c and E_bar "
+                   "together, the stiffness ratios, sigma_c and c)");
+  calibrate_command->add_option("scenario", scenario_file,
+                                "scenario file (.toml): its [rock] and [fracture] are tested, or its [bonded_particles]")->required();
   calibrate_command->add_option("-o,--output", calibration.output, "output folder (default: results/<scenario name>_calibration/)");
   calibrate_command->add_option("--tests", calibration.tests, "tests to run, comma separated: ucs, brazilian")->capture_default_str();
   calibrate_command->add_option("--element-size", calibration.element_size, "element size h of the samples")->capture_default_str();
-  calibrate_command->add_option("--speed", calibration.speed, "closing speed of the platens (m/s when plain)")->capture_default_str();
+  calibrate_command->add_option("--speed", calibration.speed,
+                                "closing speed of the platens (m/s when plain; default: FDEM 0.1, bonded particles the "
+                                "speed that reaches the expected peak after 60 wave transits)");
+  calibrate_command->add_option("--sample-width", calibration.sample_width,
+                                "UCS sample width W and Brazilian disc diameter (default: FDEM 50 mm with H = 2 W; bonded "
+                                "particles seed 004's 54 mm with H = 110/54 W)");
   calibrate_command->add_option("--perturbation", calibration.perturbation,
                                 "random shift of the UCS sample's interior nodes, a fraction of h (spreads the joint directions)")
       ->check(CLI::Range(0.0, 0.45))->capture_default_str();
@@ -145,8 +244,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 0.45))->capture_default_str();
   calibrate_command->add_option("--set", overrides, "override a scenario key (repeatable)");
   calibrate_command->add_option("--target", calibration.target, "targets, e.g. E=17.1GPa,nu=0.17,UCS=122MPa,BTS=8.9MPa");
-  calibrate_command->add_option("--iterations", calibration.iterations, "most runs of the search")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+  calibrate_command->add_option("--iterations", calibration.iterations,
+                                "most runs of the search (default: FDEM 4, bonded particles 6)")->check(CLI::PositiveNumber);
   calibrate_command->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
 
   std::string study_file;
@@ -199,10 +298,11 @@ int main(int argc, char** argv) {
       fmt::print("{}: valid (bonded particles: about {} disks)\n", scenario_file, setup.particles);
       return 0;
     }
-    if (*calibrate_command && particles)
-      throw brisance::InputError(fmt::format("{}: calibrate runs the FDEM laboratory tests; the bonded-particle engine's "
-                                             "UCS and Brazilian tests are in src/dem/lab_tests.hpp",
-                                             scenario_file));
+    if (*calibrate_command && particles) {
+      calibration.fdem_only_options = calibrate_command->count("--element-size") + calibrate_command->count("--perturbation") +
+                                      calibrate_command->count("--disc-perturbation") > 0;
+      return calibrate_particles(scenario, calibration, threads);
+    }
     if (*check) {
       const auto setup = brisance::io::check_setup(scenario);
       fmt::print("{}: valid ({} triangles, {} nodes, {} joints, time step {:.3g} s)\n", scenario_file, setup.triangles,

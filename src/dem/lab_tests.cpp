@@ -214,7 +214,7 @@ AffineEstimate affine_uniaxial_estimate(const ParticleSet& particles, const Bond
 }
 
 UniaxialCompressionResult uniaxial_compression_test(const Packing& packing, const DemParameters& parameters,
-                                                    const PlatenLoading& loading) {
+                                                    const PlatenLoading& loading, const LabTestEnd& at_end) {
   const PackingShape& shape = packing.parameters.shape;
   if (shape.kind != PackingShape::Kind::rectangle || !packing.parameters.holes.empty())
     throw InputError("dem: the UCS test needs a rectangular packing without holes");
@@ -236,6 +236,7 @@ UniaxialCompressionResult uniaxial_compression_test(const Packing& packing, cons
       if (model.bonds().break_mode[b] == BreakMode::tension) ++result.broken_in_tension;
       if (model.bonds().break_mode[b] == BreakMode::shear) ++result.broken_in_shear;
     }
+    if (at_end) at_end(model);
   };
   Loaders platens;
   platens.lower = segment_wall(-width, -0.5 * height, width, -0.5 * height);
@@ -260,7 +261,8 @@ UniaxialCompressionResult uniaxial_compression_test(const Packing& packing, cons
   return result;
 }
 
-BrazilianResult brazilian_test(const Packing& packing, const DemParameters& parameters, const PlatenLoading& loading) {
+BrazilianResult brazilian_test(const Packing& packing, const DemParameters& parameters, const PlatenLoading& loading,
+                               const LabTestEnd& at_end) {
   const PackingShape& shape = packing.parameters.shape;
   if (shape.kind != PackingShape::Kind::disc || !packing.parameters.holes.empty())
     throw InputError("dem: the Brazilian test needs a disc packing without holes");
@@ -298,6 +300,7 @@ BrazilianResult brazilian_test(const Packing& packing, const DemParameters& para
       result.crack_y.push_back(bonds.break_y[b]);
       result.crack_mode.push_back(bonds.break_mode[b]);
     }
+    if (at_end) at_end(model);
   };
   PlatenOutcome outcome =
       run_platens(packing, parameters, loading, loaders, diameter, loading.strain_limit * diameter, sample, finish);

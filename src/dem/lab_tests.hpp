@@ -43,10 +43,12 @@
 /// and UCS ~ 1.1 sigma_c, the same order as Potyondy & Cundall's (2004) PFC2D calibration (E a
 /// little above E_c, UCS a little above the mean sigma_c). Table 3 needs recalibrating for this engine.
 #include <cstdint>
+#include <functional>
 #include <numbers>
 #include <vector>
 
 #include "dem/bond_set.hpp"
+#include "dem/bonded_particle_model.hpp"
 #include "dem/dem_parameters.hpp"
 #include "dem/packing.hpp"
 #include "dem/particle_set.hpp"
@@ -84,6 +86,9 @@ struct AffineEstimate {
 AffineEstimate affine_uniaxial_estimate(const ParticleSet& particles, const BondSet& bonds,
                                         const DemParameters& parameters, double area);
 
+/// Called with the model at the end of a test (e.g. to draw its broken bonds); may be empty.
+using LabTestEnd = std::function<void(const BondedParticleModel&)>;
+
 /// Result of a UCS test.
 struct UniaxialCompressionResult {
   double strength = 0.0;          ///< UCS [Pa]
@@ -104,7 +109,7 @@ struct UniaxialCompressionResult {
 /// platens (so the disks that touched them start seated), its sides are removed. Throws
 /// InputError for a packing that is not a rectangle without holes.
 UniaxialCompressionResult uniaxial_compression_test(const Packing& packing, const DemParameters& parameters,
-                                                    const PlatenLoading& loading = {});
+                                                    const PlatenLoading& loading = {}, const LabTestEnd& at_end = {});
 
 /// Result of a Brazilian test.
 struct BrazilianResult {
@@ -123,6 +128,6 @@ struct BrazilianResult {
 /// Brazilian test of a disc packing (diameter D): flat platens along x, first touching the
 /// highest and the lowest disk. Throws InputError for a packing that is not a disc without holes.
 BrazilianResult brazilian_test(const Packing& packing, const DemParameters& parameters,
-                               const PlatenLoading& loading = {});
+                               const PlatenLoading& loading = {}, const LabTestEnd& at_end = {});
 
 }  // namespace brisance::dem

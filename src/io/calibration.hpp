@@ -16,6 +16,7 @@
 
 #include "fdem/model_setup.hpp"
 #include "fracture/joint_set.hpp"
+#include "io/lab_report.hpp"
 #include "io/scenario.hpp"
 #include "mesh/triangle_mesh.hpp"
 
@@ -190,14 +191,8 @@ bool is_seed_001_rock(const Scenario& scenario);
 
 // ---- calibration (calibration_search.cpp) ----
 
-/// Macroscopic targets; unset ones are not fitted (their micro-parameter stays as given).
-struct CalibrationTargets {
-  std::optional<double> youngs_modulus;  ///< E [Pa]
-  std::optional<double> poisson_ratio;   ///< ν [-]
-  std::optional<double> ucs;             ///< uniaxial compressive strength [Pa]
-  std::optional<double> bts;             ///< Brazilian tensile strength [Pa]
-  bool empty() const { return !youngs_modulus && !poisson_ratio && !ucs && !bts; }
-};
+/// Macroscopic targets (io/lab_report.hpp); unset ones are not fitted (their micro-parameter stays as given).
+using CalibrationTargets = MacroProperties;
 
 /// Parses "E=17.1GPa,nu=0.17,UCS=122MPa,BTS=8.9MPa" (keys case-insensitive; values with units
 /// or plain SI); throws InputError naming the bad entry.
@@ -230,6 +225,9 @@ std::vector<CalibrationIteration> calibrate(const Scenario& scenario, const LabT
                                             const CalibrationTargets& targets, LabTestSelection tests, int iterations,
                                             double tolerance = 0.02,
                                             const std::function<void(int, const CalibrationIteration&)>& each = {});
+
+/// E, nu, UCS and BTS of the tests that were run.
+MacroProperties measured_properties(const LabTestResult& result);
 
 /// Largest relative deviation max |measured − target|/target over the set targets (0 if none).
 double worst_relative_error(const LabTestResult& result, const CalibrationTargets& targets);

@@ -11,7 +11,6 @@
 
 #include "core/error.hpp"
 #include "io/calibration.hpp"
-#include "io/line_plot.hpp"
 
 namespace brisance::io {
 namespace {
@@ -35,24 +34,6 @@ std::optional<std::pair<std::string, double>> reference_bts(const Scenario& scen
   if (options.target_bts) return std::pair{fmt::format("target BTS {:.4g} MPa", *options.target_bts / 1e6), *options.target_bts};
   if (is_seed_001_rock(scenario)) return std::pair{std::string("BTS 8.9 MPa (seed 001 Table 2)"), 8.9e6};
   return std::nullopt;
-}
-
-struct Row {
-  std::string name, unit;
-  double measured;
-  std::optional<double> target;
-  double scale;  ///< SI → printed unit
-};
-
-std::vector<Row> comparison_rows(const LabTestResult& result, const CalibrationTargets& targets) {
-  std::vector<Row> rows;
-  if (result.uniaxial) {
-    rows.push_back({"E", "GPa", result.uniaxial->youngs_modulus, targets.youngs_modulus, 1e-9});
-    rows.push_back({"nu", "-", result.uniaxial->poisson_ratio, targets.poisson_ratio, 1.0});
-    rows.push_back({"UCS", "MPa", result.uniaxial->strength, targets.ucs, 1e-6});
-  }
-  if (result.brazilian) rows.push_back({"BTS", "MPa", result.brazilian->tensile_strength, targets.bts, 1e-6});
-  return rows;
 }
 
 nlohmann::json breaks_json(const BreakCounts& b) {
@@ -100,23 +81,15 @@ void write_uniaxial_outputs(const UniaxialResult& result, const Scenario& scenar
       fmt::print(out.get(), "{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", c.time[i], c.axial_strain[i], c.force[i] / options.sample_width,
                  c.lateral_strain[i], c.displacement[i] / options.sample_height);
   }
-  LinePlot plot;
-  plot.title = fmt::format("Uniaxial compression, {:g} x {:g} mm, h = {:g} mm, {:g} m/s: E = {:.3g} GPa, nu = {:.3f}, UCS = {:.4g} MPa",
-                           1e3 * options.sample_width, 1e3 * options.sample_height, 1e3 * options.element_size,
-                           options.loading_speed, result.youngs_modulus / 1e9, result.poisson_ratio, result.strength / 1e6);
-  plot.x_label = "strain [%]";
-  plot.y_label = "axial stress [MPa]";
-  PlotSeries axial{"axial strain (end faces)", {}, {}}, lateral{"lateral strain (mid-height)", {}, {}};
-  for (std::size_t i = 0; i < c.time.size(); ++i) {
-    const double stress = c.force[i] / options.sample_width / 1e6;
-    axial.x.push_back(100.0 * c.axial_strain[i]);
-    axial.y.push_back(stress);
-    lateral.x.push_back(100.0 * c.lateral_strain[i]);
-    lateral.y.push_back(stress);
-  }
-  plot.series = {std::move(axial), std::move(lateral)};
-  if (auto line = reference_ucs(scenario, options)) plot.horizontal_lines.push_back({line->first, line->second / 1e6});
-  write_line_plot(options.output_folder / "ucs_curve.png", plot);
+  std::vector<double> stress(c.force.size());
+  for (std::size_t i = 0; i < stress.size(); ++i) stress[i] = c.force[i] / options.sample_width;
+  write_stress_strain_png(
+      options.output_folder / "ucs_curve.png",
+      fmt::format("Uniaxial compression, {:g} x {:g} mm, h = {:g} mm, {:g} m/s: E = {:.3g} GPa, nu = {:.3f}, UCS = {:.4g} MPa",
+                  1e3 * options.sample_width, 1e3 * options.sample_height, 1e3 * options.element_size, options.loading_speed,
+                  result.youngs_modulus / 1e9, result.poisson_ratio, result.strength / 1e6),
+      c.axial_strain, c.lateral_strain, stress, "axial strain (end faces)", "lateral strain (mid-height)",
+      reference_ucs(scenario, options));
 }
 
 void write_brazilian_outputs(const BrazilianResult& result, const Scenario& scenario, const LabTestOptions& options) {
@@ -128,31 +101,17 @@ void write_brazilian_outputs(const BrazilianResult& result, const Scenario& scen
       fmt::print(out.get(), "{:.9e},{:.9e},{:.9e},{:.9e}\n", c.time[i], c.displacement[i], c.force[i],
                  brazilian_tensile_strength(c.force[i], options.disc_diameter));
   }
-  LinePlot plot;
-  plot.title = fmt::format("Brazilian test, D = {:g} mm, h = {:g} mm, {:g} m/s: P = {:.4g} kN/m, BTS = {:.3g} MPa",
-                           1e3 * options.disc_diameter, 1e3 * options.element_size, options.loading_speed,
-                           result.peak_force / 1e3, result.tensile_strength / 1e6);
-  plot.x_label = "platen displacement [mm]";
-  plot.y_label = "platen force [kN/m]";
-  PlotSeries load{"", {}, {}};
-  for (std::size_t i = 0; i < c.time.size(); ++i) {
-    load.x.push_back(1e3 * c.displacement[i]);
-    load.y.push_back(c.force[i] / 1e3);
-  }
-  plot.series = {std::move(load)};
-  // The reference strength drawn as the force it takes: P = π D t BTS / 2.
-  if (auto line = reference_bts(scenario, options)) {
-    const double force = 0.5 * M_PI * options.disc_diameter * line->second;
-    plot.horizontal_lines.push_back({fmt::format("{}: P = {:.0f} kN/m", line->first, force / 1e3), force / 1e3});
-  }
-  write_line_plot(options.output_folder / "brazilian_curve.png", plot);
+  write_load_displacement_png(options.output_folder / "brazilian_curve.png",
+                              fmt::format("Brazilian test, D = {:g} mm, h = {:g} mm, {:g} m/s: P = {:.4g} kN/m, BTS = {:.3g} MPa",
+                                          1e3 * options.disc_diameter, 1e3 * options.element_size, options.loading_speed,
+                                          result.peak_force / 1e3, result.tensile_strength / 1e6),
+                              c.displacement, c.force, reference_bts(scenario, options), options.disc_diameter);
 }
 
+MacroProperties measured_properties(const LabTestResult& result) { return measured_properties(result.uniaxial, result.brazilian); }
+
 double worst_relative_error(const LabTestResult& result, const CalibrationTargets& targets) {
-  double worst = 0.0;
-  for (const Row& row : comparison_rows(result, targets))
-    if (row.target) worst = std::max(worst, std::abs(row.measured - *row.target) / std::abs(*row.target));
-  return worst;
+  return worst_relative_error(measured_properties(result), targets);
 }
 
 std::string calibration_markdown(const LabTestResult& result, const CalibrationTargets& targets, const LabTestOptions& options,
@@ -162,15 +121,7 @@ std::string calibration_markdown(const LabTestResult& result, const CalibrationT
                                  "slopes\n\n",
                                  1e3 * options.element_size, options.loading_speed, options.ucs_mesh_perturbation,
                                  options.brazilian_mesh_perturbation);
-  text += fmt::format("| property | measured | {} | deviation |\n|---|---|---|---|\n", reference_name);
-  for (const Row& row : comparison_rows(result, targets)) {
-    const std::string label = row.unit == "-" ? row.name : fmt::format("{} [{}]", row.name, row.unit);
-    if (row.target)
-      text += fmt::format("| {} | {:.4g} | {:.4g} | {:+.1f} % |\n", label, row.measured * row.scale, *row.target * row.scale,
-                          100.0 * (row.measured - *row.target) / *row.target);
-    else
-      text += fmt::format("| {} | {:.4g} | - | - |\n", label, row.measured * row.scale);
-  }
+  text += comparison_table(measured_properties(result), targets, reference_name);
   if (const auto& u = result.uniaxial)
     text += fmt::format("\nUCS test: in-plane slope E' = {:.4g} GPa, nu' = {:.4f} ({} rows between {:.0f} % and {:.0f} % of the "
                         "peak); {} broken joints (I {}, II {}, mixed {}); {} triangles, {} steps, {:.1f} s\n",
@@ -196,12 +147,7 @@ void write_calibration_report(const std::filesystem::path& folder, const LabTest
   j["mesh_perturbation"] = {{"ucs", options.ucs_mesh_perturbation}, {"brazilian", options.brazilian_mesh_perturbation},
                             {"seed", options.mesh_seed}};
   j["results"] = result_json(result);
-  nlohmann::json target_json = nlohmann::json::object();
-  if (targets.youngs_modulus) target_json["youngs_modulus"] = *targets.youngs_modulus;
-  if (targets.poisson_ratio) target_json["poisson_ratio"] = *targets.poisson_ratio;
-  if (targets.ucs) target_json["ucs"] = *targets.ucs;
-  if (targets.bts) target_json["bts"] = *targets.bts;
-  j["targets"] = target_json;
+  j["targets"] = properties_json(targets);
   j["targets_from"] = reference_name;
   if (!targets.empty()) j["worst_relative_error"] = worst_relative_error(result, targets);
   nlohmann::json steps = nlohmann::json::array();
