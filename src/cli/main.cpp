@@ -178,6 +178,10 @@ int calibrate_particles(const brisance::io::Scenario& scenario, const CalibrateA
                                      [](const auto& a, const auto& b) { return a.worst_error < b.worst_error; });
   const io::BondedLabResult& best_result = results[static_cast<std::size_t>(best - history.begin())];
   io::write_bonded_calibration_report(folder, best_result, best->parameters, targets, "target", history);
+  // The best iteration's curves and pictures beside its report.
+  const std::filesystem::path best_folder = folder / fmt::format("iteration_{}", best - history.begin() + 1);
+  for (const auto& entry : std::filesystem::directory_iterator(best_folder))
+    std::filesystem::copy_file(entry.path(), folder / entry.path().filename(), std::filesystem::copy_options::overwrite_existing);
   std::ofstream snippet(folder / "calibrated.toml");
   snippet << fmt::format("# brisance calibrate (bonded particles), iteration {} of {} ({:g} x {:g} mm sample, {:g} mm disc): "
                          "worst deviation {:.1f} % from the targets {}\n",
