@@ -22,13 +22,17 @@
 ///    bending term |M| R_bar / I, P&C 2004 section 4): once c exceeds about sigma_c, shear failures
 ///    stop and UCS / BTS stops rising, at about 4 (P&C 2004 report q_u / sigma_t ~ 4 for PFC2D
 ///    against 10-20 for rocks; Cho et al. 2007 need clumped grains to go higher). Seed 004's
-///    Table 1 wants 39 / 5 = 7.8. When the ratio does not respond (slope below 0.05) the step in
-///    ln r is clamped to ln 2 and r runs to its bound of 10, where the ratio is largest, and s keeps
-///    matching BTS: tension governs the cracking of a blast in this model (the bonds break in
-///    tension), so the tensile strength is the one to keep; the report states the UCS shortfall.
-///  Priors (BondedResponseSlopes), measured on the 20 x 40 mm sample and 20 mm disc of 0.25-0.5 mm
-///  disks with Table 3 otherwise (see tests/unit/io/bonded_calibration_test.cpp for their use):
-///  kratio 1 -> 2 changed nu by 0.12 / ln 2 ... (see the report of this branch for the figures).
+///    Table 1 wants 39 / 5 = 7.8. Measured on seed 004's samples (0.5-1 mm disks, E_c 8.2 GPa,
+///    kratio 1.17): UCS / BTS = 4.44, 4.90, 4.67 at r = 0.82, 1.63, 2.3; on 20 x 41 mm with
+///    0.25-0.5 mm disks it peaks at 4.45 near r = 0.5. Once three iterations bracket a maximum
+///    below the target ratio, the search goes to the vertex of their parabola and stays there; s
+///    keeps matching BTS (tension governs the cracking of a blast in this model), and the report
+///    states the UCS shortfall.
+///  Priors (BondedResponseSlopes), measured on the 20 x 41 mm sample and 20 mm disc of 0.25-0.5 mm
+///  disks, Table 3 otherwise: kratio 1 -> 2 took nu 0.160 -> 0.280 and E 68.3 -> 56.7 GPa
+///  (d nu / d ln kratio = 0.17, d ln E / d ln kratio = -0.27); r = 1 -> 1.63 took UCS 4.46 -> 4.49
+///  and BTS 1.26 -> 1.44 MPa (slopes 0.0 and 0.26). Secants of the last two iterations replace
+///  them as the search goes.
 #include <fmt/format.h>
 
 #include <algorithm>
