@@ -36,6 +36,7 @@ target_include_directories(brisance_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(brisance_options INTERFACE BRISANCE_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(src/core)
+add_subdirectory(src/dfn)
 add_subdirectory(src/mesh)
 add_subdirectory(src/material)
 add_subdirectory(src/explosive)

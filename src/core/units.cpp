@@ -25,7 +25,7 @@ struct UnitSymbol {
 constexpr double degree = std::numbers::pi / 180.0;
 
 // "\xC2\xB5" is MICRO SIGN (U+00B5), "\xCE\xBC" GREEK SMALL LETTER MU (U+03BC), "\xC2\xB0" DEGREE SIGN.
-constexpr std::array<UnitSymbol, 38> unit_symbols{{
+constexpr std::array<UnitSymbol, 39> unit_symbols{{
     {"m", Dimension::length, 1.0, true},
     {"mm", Dimension::length, 1e-3, true},
     {"cm", Dimension::length, 1e-2, true},
@@ -64,6 +64,7 @@ constexpr std::array<UnitSymbol, 38> unit_symbols{{
     {"Pa/m", Dimension::stress_gradient, 1.0, true},
     {"kPa/m", Dimension::stress_gradient, 1e3, true},
     {"MPa/m", Dimension::stress_gradient, 1e6, true},
+    {"GPa/m", Dimension::stress_gradient, 1e9, true},  // joint stiffnesses
 }};
 
 /// Removes leading and trailing blanks.

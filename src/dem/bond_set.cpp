@@ -52,7 +52,9 @@ double orientation(double ax, double ay, double bx, double by, double cx, double
   return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
 }
 
-/// Whether the closed segments p0 p1 and q0 q1 intersect (touching counts).
+}  // namespace
+
+/// Whether the closed segments p0 p1 and q intersect (touching counts).
 bool segments_intersect(double p0x, double p0y, double p1x, double p1y, const Segment& q) {
   const double d1 = orientation(q.start_x, q.start_y, q.end_x, q.end_y, p0x, p0y);
   const double d2 = orientation(q.start_x, q.start_y, q.end_x, q.end_y, p1x, p1y);
@@ -68,8 +70,6 @@ bool segments_intersect(double p0x, double p0y, double p1x, double p1y, const Se
          (d3 == 0 && on_segment(p0x, p0y, p1x, p1y, q.start_x, q.start_y)) ||
          (d4 == 0 && on_segment(p0x, p0y, p1x, p1y, q.end_x, q.end_y));
 }
-
-}  // namespace
 
 BondFilter skip_bonds_crossing(std::vector<Segment> segments) {
   return [segments = std::move(segments)](const ParticleSet& particles, ParticleIndex a, ParticleIndex b) {

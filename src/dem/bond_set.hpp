@@ -60,6 +60,9 @@ struct Segment {
   double start_x, start_y, end_x, end_y;
 };
 
+/// Whether the closed segments p0 p1 and q intersect (touching counts).
+bool segments_intersect(double p0x, double p0y, double p1x, double p1y, const Segment& q);
+
 /// A filter that skips every bond whose centre-to-centre line crosses (or touches) one of the segments.
 BondFilter skip_bonds_crossing(std::vector<Segment> segments);
 

@@ -28,9 +28,45 @@ BondedParticleModel::BondedParticleModel(ParticleSet particles, const DemParamet
 }
 
 std::size_t BondedParticleModel::install_bonds(double gap_tolerance, const BondFilter& skip) {
-  const std::size_t count = dem::install_bonds(particles_, parameters_.bond, gap_tolerance, bonds_, skip);
+  bonds_skipped_by_joints_ = 0;
+  BondFilter filter = skip;
+  if (!joint_traces_.empty()) {
+    const BondFilter crossing = skip_bonds_crossing(joint_traces_);
+    filter = [&, crossing](const ParticleSet& particles, ParticleIndex a, ParticleIndex b) {
+      if (skip && skip(particles, a, b)) return true;
+      if (!crossing(particles, a, b)) return false;
+      ++bonds_skipped_by_joints_;
+      return true;
+    };
+  }
+  const std::size_t count = dem::install_bonds(particles_, parameters_.bond, gap_tolerance, bonds_, filter);
   search_.invalidate();
   return count;
+}
+
+void BondedParticleModel::set_joints(std::vector<SmoothJointSet> sets, std::vector<JointTraceSegment> traces) {
+  DemParameters checked = parameters_;
+  checked.joint_sets = sets;
+  validate(checked);
+  parameters_.joint_sets = sets;
+  joint_traces_.clear();
+  for (const JointTraceSegment& trace : traces) joint_traces_.push_back(trace.segment);
+  // The longest pair a search lists is 2 R_max + buffer (bonded pairs are never joints).
+  const double cell = 2.0 * std::max(particles_.largest_radius(), 1e-12) + search_.buffer();
+  search_.set_joints(traces.empty() ? nullptr
+                                    : std::make_shared<const JointCrossings>(std::move(traces), std::move(sets),
+                                                                             particles_, cell));
+}
+
+void BondedParticleModel::set_joints(const dfn::JointNetwork& network) {
+  std::vector<SmoothJointSet> sets;
+  for (const dfn::JointSetSpec& spec : network.sets) sets.push_back(smooth_joint_set(spec));
+  set_joints(std::move(sets), joint_trace_segments(network));
+}
+
+std::size_t BondedParticleModel::smooth_joint_pairs() const {
+  return static_cast<std::size_t>(
+      std::count_if(pairs_.joint.begin(), pairs_.joint.end(), [](PairJoint joint) { return joint != no_joint; }));
 }
 
 CriticalTimeStep BondedParticleModel::critical_time_step() {
@@ -63,7 +99,7 @@ void BondedParticleModel::step() {
   advance(particles_, parameters_.damping, time_step_);
   ++step_count_;
   time_ += time_step_;
-  search_.update(particles_, bonds_, pairs_);
+  search_.update(particles_, bonds_, pairs_, time_step_);
   forces_.compute(particles_, pairs_, bonds_, parameters_, time_step_, step_count_, time_);
   if (external_) external_(particles_, time_step_, step_count_, time_);
 }

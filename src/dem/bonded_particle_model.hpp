@@ -19,6 +19,7 @@
 #include "dem/bond_set.hpp"
 #include "dem/dem_parameters.hpp"
 #include "dem/energy.hpp"
+#include "dem/joint_crossings.hpp"
 #include "dem/neighbour_search.hpp"
 #include "dem/pair_forces.hpp"
 #include "dem/particle_set.hpp"
@@ -49,8 +50,22 @@ public:
   BondedParticleModel(ParticleSet particles, const DemParameters& parameters);
 
   /// Installs a bond between every pair of disks whose gap is at most gap_tolerance [m], unless
-  /// `skip` rejects it (dem/bond_set.hpp); replaces existing bonds. Returns the count.
+  /// `skip` rejects it or its centre line crosses a joint trace (set_joints; dem/bond_set.hpp);
+  /// replaces existing bonds. Returns the count.
   std::size_t install_bonds(double gap_tolerance, const BondFilter& skip = {});
+
+  /// Cuts the model by joint traces (dem/joint_crossings.hpp, dem/smooth_joint.hpp): `sets`
+  /// become DemParameters::joint_sets (validated), the disks' current centres the reference of
+  /// the joints' closure, and from the next search on every new unbonded pair whose centre line
+  /// crosses a trace is a smooth-joint pair. Call before install_bonds, which then skips the
+  /// bonds that cross a trace.
+  void set_joints(std::vector<SmoothJointSet> sets, std::vector<JointTraceSegment> traces);
+  /// The same for a generated network (dfn/joint_network.hpp).
+  void set_joints(const dfn::JointNetwork& network);
+  /// Bonds skipped by the last install_bonds because they crossed a joint trace.
+  std::size_t bonds_skipped_by_joints() const { return bonds_skipped_by_joints_; }
+  /// Pairs of the current list that are smooth joints.
+  std::size_t smooth_joint_pairs() const;
 
   /// Sets the hook that adds the loads from outside after every pair-force evaluation (empty: none).
   void set_external_forces(ExternalForces external) { external_ = std::move(external); }
@@ -95,6 +110,8 @@ private:
   NeighbourSearch search_;
   PairForces forces_;
   ExternalForces external_;
+  std::vector<Segment> joint_traces_;  // for the bond filter
+  std::size_t bonds_skipped_by_joints_ = 0;
   double time_step_ = 0.0;
   double time_ = 0.0;
   std::int64_t step_count_ = 0;

@@ -42,6 +42,17 @@ void validate(const DemParameters& parameters) {
           parameters.time_step_safety, "in (0, 1]");
   require(parameters.search_buffer >= 0.0 && std::isfinite(parameters.search_buffer), "search_buffer",
           parameters.search_buffer, ">= 0");
+  for (const SmoothJointSet& set : parameters.joint_sets) {
+    require(std::abs(std::hypot(set.normal_x, set.normal_y) - 1.0) < 1e-9, "joint normal length",
+            std::hypot(set.normal_x, set.normal_y), "1");
+    require(set.aperture >= 0.0 && std::isfinite(set.aperture), "joint aperture", set.aperture, ">= 0");
+    require(set.tan_friction >= 0.0 && std::isfinite(set.tan_friction), "joint tan_friction", set.tan_friction, ">= 0");
+    require(set.cohesion >= 0.0 && std::isfinite(set.cohesion), "joint cohesion", set.cohesion, ">= 0");
+    require(set.normal_stiffness >= 0.0 && std::isfinite(set.normal_stiffness), "joint normal_stiffness",
+            set.normal_stiffness, ">= 0 (0: the bond's)");
+    require(set.shear_stiffness >= 0.0 && std::isfinite(set.shear_stiffness), "joint shear_stiffness",
+            set.shear_stiffness, ">= 0 (0: the bond's)");
+  }
 }
 
 }  // namespace brisance::dem

@@ -2,6 +2,8 @@
 #pragma once
 /// Micro-parameters of the bonded-particle model (seed 004 Table 3; Potyondy & Cundall 2004,
 /// Table 1), in SI units, with the defaults of a PFC2D parallel-bond model.
+#include <vector>
+
 namespace brisance::dem {
 
 /// Linear contact (seed 004 eqs. 1-2; the PFC linear model with deformability E_c, kratio):
@@ -29,6 +31,16 @@ struct ParallelBondParameters {
   double friction_angle = 0.0;     ///< phi_bar [rad], 0 for the plain shear strength
 };
 
+/// One joint set of the smooth-joint contacts (dem/smooth_joint.hpp; Mas Ivars et al. 2011).
+struct SmoothJointSet {
+  double normal_x = 0.0, normal_y = 1.0;  ///< n_s, the unit normal of the set's traces
+  double aperture = 0.0;                  ///< g: closure before the joint carries load [m] (>= 0)
+  double tan_friction = 0.0;              ///< tan(phi) [-] (>= 0), phi the joint's friction angle
+  double cohesion = 0.0;                  ///< c [Pa] (>= 0)
+  double normal_stiffness = 0.0;          ///< k_n [Pa/m]; 0: the pair's parallel-bond kn_bar
+  double shear_stiffness = 0.0;           ///< k_s [Pa/m]; 0: the pair's parallel-bond ks_bar
+};
+
 /// All parameters of the engine.
 struct DemParameters {
   LinearContactParameters contact;
@@ -42,6 +54,8 @@ struct DemParameters {
   /// listed, and the list is rebuilt once a particle has moved buffer / 2. 0: a tenth of the
   /// smallest radius.
   double search_buffer = 0.0;
+  /// Joint sets of the smooth-joint pairs (a pair's PairJoint code indexes them); empty: no joints.
+  std::vector<SmoothJointSet> joint_sets;
 };
 
 /// Throws InputError naming the first parameter out of range.

@@ -15,6 +15,8 @@ void PairList::clear() {
   particle_b.clear();
   contact_shear_force.clear();
   bond.clear();
+  joint.clear();
+  joint_closure.clear();
 }
 
 NeighbourSearch::NeighbourSearch(double buffer) : buffer_(buffer) {
@@ -51,13 +53,13 @@ bool NeighbourSearch::needs_search(const ParticleSet& particles) const {
   return any != 0;
 }
 
-bool NeighbourSearch::update(const ParticleSet& particles, const BondSet& bonds, PairList& pairs) {
+bool NeighbourSearch::update(const ParticleSet& particles, const BondSet& bonds, PairList& pairs, double time_step) {
   if (!needs_search(particles)) return false;
-  rebuild(particles, bonds, pairs);
+  rebuild(particles, bonds, pairs, time_step);
   return true;
 }
 
-void NeighbourSearch::rebuild(const ParticleSet& particles, const BondSet& bonds, PairList& pairs) {
+void NeighbourSearch::rebuild(const ParticleSet& particles, const BondSet& bonds, PairList& pairs, double time_step) {
   grid_.find_pairs(particles.x, particles.y, particles.radius, buffer_, found_);
   // Sorted union of the pairs found and the intact bonds (both sorted by (a, b)), then the
   // contact history of the old list (also sorted) copied over by a merge walk.
@@ -75,6 +77,14 @@ void NeighbourSearch::rebuild(const ParticleSet& particles, const BondSet& bonds
     next.particle_b.push_back(b);
     next.contact_shear_force.push_back(kept ? pairs.contact_shear_force[old] : 0.0);
     next.bond.push_back(bond_index);
+    JointClassification joint;
+    if (kept) {
+      joint = {pairs.joint[old], pairs.joint_closure[old]};
+    } else if (joints_ && bond_index == no_bond) {
+      joint = joints_->classify(particles, a, b, time_step);
+    }
+    next.joint.push_back(joint.joint);
+    next.joint_closure.push_back(joint.closure);
   };
   while (found < found_.size() || bond < bond_count) {
     if (bond < bond_count && !bonds.intact(static_cast<BondIndex>(bond))) {

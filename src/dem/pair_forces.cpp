@@ -9,6 +9,7 @@
 #include "dem/linear_contact.hpp"
 #include "dem/pair_geometry.hpp"
 #include "dem/parallel_bond.hpp"
+#include "dem/smooth_joint.hpp"
 
 namespace brisance::dem {
 namespace {
@@ -35,6 +36,7 @@ struct LawConstants {
   LinearContactParameters contact;
   ParallelBondParameters bond;
   double tan_bond_friction;
+  const SmoothJointSet* joint_sets;  ///< DemParameters::joint_sets, indexed by a pair's joint code
   double time_step;
   std::int64_t step;
   double time;
@@ -47,17 +49,31 @@ struct ForceTarget {
   double* __restrict moment;
 };
 
-/// One pair: contact, then bond (with its strength check); returns the pair resultant.
+/// A smooth-joint pair (it has neither a contact nor a bond); returns the pair resultant.
+inline PairForce evaluate_joint_pair(const DiskMotion& a, const DiskMotion& b, const PairGeometry& geometry,
+                                     const LawConstants& law, PairJoint joint, double& closure, double& shear_force) {
+  const SmoothJointFrame frame = smooth_joint_frame(law.joint_sets, joint, law.bond, a.radius, b.radius);
+  double displacement_x, displacement_y;
+  contact_point_displacement(a, b, geometry, law.time_step, displacement_x, displacement_y);
+  const double normal_force =
+      smooth_joint(frame, smooth_joint_facing(a, b, frame), displacement_x, displacement_y, closure, shear_force);
+  return smooth_joint_force(geometry, frame, normal_force, shear_force);
+}
+
+/// One pair: a smooth joint, or the contact then the bond (with its strength check); returns the
+/// pair resultant. The branch on the joint code is a plain data test, not a virtual call.
 inline PairForce evaluate_pair(const DiskMotion& a, const DiskMotion& b, const LawConstants& law,
-                               double& contact_shear_force, BondIndex bond, BondSet& bonds, bool& broke) {
+                               double& contact_shear_force, BondIndex bond, BondSet& bonds, bool& broke,
+                               PairJoint joint, double& joint_closure) {
   const PairGeometry geometry = pair_geometry(a, b);
+  broke = false;
+  if (joint != no_joint) return evaluate_joint_pair(a, b, geometry, law, joint, joint_closure, contact_shear_force);
   const RelativeIncrement increment = relative_increment(a, b, geometry, law.time_step);
   const ContactStiffness stiffness = contact_stiffness(law.contact, a.radius, b.radius);
   double normal_force =
       linear_contact(geometry, increment, stiffness, law.contact.friction_coefficient, contact_shear_force);
   double shear_force = contact_shear_force;
   double couple = 0.0;
-  broke = false;
   if (bond != no_bond && bonds.break_mode[bond] == BreakMode::none) {
     const BondSection section = bond_section(law.bond, a.radius, b.radius);
     BondLoad load = bonds.load(bond);
@@ -99,12 +115,19 @@ void PairForces::compute(ParticleSet& particles, PairList& pairs, BondSet& bonds
   const ParticleView view{particles.x.data(),          particles.y.data(),
                           particles.velocity_x.data(), particles.velocity_y.data(),
                           particles.angular_velocity.data(), particles.radius.data()};
-  const LawConstants law{parameters.contact, parameters.bond, std::tan(parameters.bond.friction_angle),
-                         time_step,          step,            time};
+  const LawConstants law{parameters.contact,
+                         parameters.bond,
+                         std::tan(parameters.bond.friction_angle),
+                         parameters.joint_sets.data(),
+                         time_step,
+                         step,
+                         time};
   const ParticleIndex* pair_a = pairs.particle_a.data();
   const ParticleIndex* pair_b = pairs.particle_b.data();
   double* shear_history = pairs.contact_shear_force.data();
   const BondIndex* pair_bond = pairs.bond.data();
+  const PairJoint* pair_joint_code = pairs.joint.data();
+  double* joint_closure = pairs.joint_closure.data();
 
   // The pairs [begin, end) into `target`, bonds broken into `broken`.
   auto accumulate = [&](std::size_t begin, std::size_t end, const ForceTarget& target,
@@ -113,7 +136,8 @@ void PairForces::compute(ParticleSet& particles, PairList& pairs, BondSet& bonds
       const ParticleIndex a = pair_a[p], b = pair_b[p];
       bool broke = false;
       const PairForce force =
-          evaluate_pair(view.disk(a), view.disk(b), law, shear_history[p], pair_bond[p], bonds, broke);
+          evaluate_pair(view.disk(a), view.disk(b), law, shear_history[p], pair_bond[p], bonds, broke,
+                        pair_joint_code[p], joint_closure[p]);
       if (broke) broken.push_back(pair_bond[p]);
       target.force_x[b] += force.force_x;
       target.force_y[b] += force.force_y;

@@ -3,7 +3,8 @@
 /// The pair loop of the bonded-particle model: one pass over the pair list that evaluates the
 /// linear contact and, where the pair has an intact bond, the parallel bond (both inlined
 /// kernels, dem/linear_contact.hpp and dem/parallel_bond.hpp), checks the bond's strength and
-/// sums the pair's force and moments into the particles.
+/// sums the pair's force and moments into the particles. A smooth-joint pair (PairList::joint)
+/// takes the smooth-joint kernel instead (dem/smooth_joint.hpp), chosen by a data test.
 ///
 /// Assembly is race-free by construction (FDEM-NOTES): the loop is split statically over the
 /// OpenMP threads; thread 0 adds into the particle arrays, every other thread into its own

@@ -11,6 +11,7 @@
 #include "dem/linear_contact.hpp"
 #include "dem/pair_geometry.hpp"
 #include "dem/parallel_bond.hpp"
+#include "dem/smooth_joint.hpp"
 
 namespace brisance::dem {
 
@@ -36,7 +37,13 @@ CriticalTimeStep critical_time_step(const ParticleSet& particles, const PairList
     const PairGeometry geometry = pair_geometry(disk_a, disk_b);
     const bool bonded = pairs.bond[p] != no_bond && bonds.intact(pairs.bond[p]);
     double normal = 0.0, shear = 0.0, bending = 0.0;
-    if (bonded || -geometry.overlap <= contact_gap) {
+    if (pairs.joint[p] != no_joint) {
+      // A smooth joint may close at any step: its springs always count, in place of the contact's.
+      const SmoothJointFrame frame =
+          smooth_joint_frame(parameters.joint_sets.data(), pairs.joint[p], parameters.bond, disk_a.radius, disk_b.radius);
+      normal = frame.normal_stiffness;
+      shear = frame.shear_stiffness;
+    } else if (bonded || -geometry.overlap <= contact_gap) {
       const ContactStiffness contact = contact_stiffness(parameters.contact, disk_a.radius, disk_b.radius);
       normal += contact.normal;
       shear += contact.shear;
@@ -53,8 +60,10 @@ CriticalTimeStep critical_time_step(const ParticleSet& particles, const PairList
     // A lever arm can be no shorter than the radius minus half the overlap; use at least R so
     // that a contact that closes further before the next estimate stays covered.
     const double arm_a = std::max(geometry.arm_a, disk_a.radius), arm_b = std::max(geometry.arm_b, disk_b.radius);
-    rotational[a] += shear * arm_a * arm_a + bending;
-    rotational[b] += shear * arm_b * arm_b + bending;
+    // A joint's normal spring also turns the disks (its force is not along the centre line).
+    const double turning = pairs.joint[p] != no_joint ? normal + shear : shear;
+    rotational[a] += turning * arm_a * arm_a + bending;
+    rotational[b] += turning * arm_b * arm_b + bending;
   }
   CriticalTimeStep result;
   result.value = std::numeric_limits<double>::infinity();

@@ -6,6 +6,8 @@
 ///     k_tran = sum (k_N + k_S),   k_rot = sum (k_S arm^2 + k_M)
 /// over the particle's pairs, with k_N = k_n + kn_bar A, k_S = k_s + ks_bar A (contact plus
 /// bond) and k_M = kn_bar I (bond bending), arm = the distance from its centre to the contact point.
+/// A smooth-joint pair counts its joint springs instead, k_N = k_n A and k_S = k_s A, always (it may
+/// close at any step), and (k_N + k_S) arm^2 in k_rot, its force being off the centre line.
 ///
 /// This is a guaranteed lower bound of the stability limit 2 / omega_max: writing each spring's
 /// stretch as alpha_A . q_A + alpha_B . q_B and using (a + b)^2 <= 2 a^2 + 2 b^2 twice (between

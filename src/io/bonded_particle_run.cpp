@@ -20,7 +20,9 @@
 #include "dem/boundary_layer.hpp"
 #include "dem/fragments.hpp"
 #include "dem/hole_pressure.hpp"
+#include "io/joint_output.hpp"
 #include "io/particle_output.hpp"
+#include "io/scenario_joints.hpp"
 #include "io/progress.hpp"
 
 namespace brisance::io {
@@ -174,6 +176,13 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
   const double packing_seconds = std::chrono::duration<double>(clock::now() - packing_start).count();
 
   dem::BondedParticleModel model(packing->particles, spec.parameters);
+  // Joint sets: bonds across a trace are not installed, and pairs across one are smooth joints.
+  const dfn::JointNetwork joints =
+      dfn::generate_joints(scenario.joint_sets, joint_domain(packing_input.shape), joint_network_seed);
+  if (!joints.sets.empty()) {
+    model.set_joints(joints);
+    write_joints_csv(joints, out / "joints.csv");
+  }
   model.install_bonds(dem::bond_gap_tolerance(model.particles()));
   const dem::ParticleSet reference = model.particles();
   dem::ParticleSet& particles = model.particles();
@@ -292,7 +301,9 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
     if (alpha > 0.0) damping.record(disks, alpha);
   });
 
-  const dem::CriticalTimeStep critical = model.critical_time_step();
+  const dem::CriticalTimeStep critical = model.critical_time_step();  // searches: the pairs are classified
+  if (!joints.sets.empty())
+    summary["joints"] = joint_summary(joints, model.bonds_skipped_by_joints(), model.smooth_joint_pairs());
   if (!std::isfinite(critical.value))
     throw InputError(fmt::format("{}: no two disks interact, so no time step follows", scenario.locations.at("bonded_particles")));
   model.set_time_step(scenario.run.time_step_safety * critical.value);
@@ -301,18 +312,19 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
 
   ParticleOutput snapshots(out);
   CsvFile energy_csv(out / "energy.csv");
-  energy_csv.row("time,kinetic,strain,external_work,boundary_absorbed,damping,bond_strain,contact_strain\n");
+  energy_csv.row("time,kinetic,strain,external_work,boundary_absorbed,damping,bond_strain,contact_strain,joint_strain\n");
   nlohmann::json energy_summary;
   auto write_energy = [&] {
     const dem::EnergyBudget budget = model.energies();
-    energy_csv.row(fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", model.time(),
+    energy_csv.row(fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", model.time(),
                                budget.kinetic.total(), budget.strain.total(), blast.work, -dashpots.work, damping.work,
-                               budget.strain.bond, budget.strain.contact));
+                               budget.strain.bond, budget.strain.contact, budget.strain.joint));
     energy_summary = {{"time", model.time()},
                       {"kinetic", budget.kinetic.total()},
                       {"strain", budget.strain.total()},
                       {"bond_strain", budget.strain.bond},
                       {"contact_strain", budget.strain.contact},
+                      {"joint_strain", budget.strain.joint},
                       {"external_work", blast.work},
                       {"boundary_absorbed", -dashpots.work},
                       {"damping", damping.work}};
@@ -350,7 +362,8 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
     write_particles_vtu(model, reference, packing->porosity, out / "particles.vtu");
     write_bonds_vtu(model, reference, out / "bonds.vtu");
     write_bond_cracks_png(model, reference, packing_input,
-                          fmt::format("{} - t = {:.3f} ms", scenario.name, model.time() * 1e3), out / "cracks.png");
+                          fmt::format("{} - t = {:.3f} ms", scenario.name, model.time() * 1e3), out / "cracks.png",
+                          joints.traces);
     summary["exit_status"] = status;
     if (!message.empty()) summary["error"] = message;
     write_text(out / "summary.json", summary.dump(2) + "\n");

@@ -36,6 +36,7 @@ constexpr Colour muted_ink{0.40, 0.40, 0.40};     // secondary text
 constexpr Colour outline_colour{0.22, 0.22, 0.22};
 constexpr Colour rock_colour{0.94, 0.935, 0.925};  // light stone grey inside the domain
 constexpr Colour other_colour{0.55, 0.55, 0.55};   // unknown mode
+constexpr Colour joint_colour{0.30, 0.30, 0.30};   // pre-existing joint traces
 
 /// One fracture mode as the legend shows it (Okabe–Ito palette).
 struct ModeStyle {
@@ -126,6 +127,16 @@ std::vector<std::vector<std::pair<double, double>>> closed_loops(const std::vect
   return loops;
 }
 
+/// Strokes segments x0, y0, x1, y1 [m] with the current pen (non-finite ones left out).
+void stroke_segments(cairo_t* cr, const std::vector<std::array<double, 4>>& segments, const CrackMapTransform& map) {
+  for (const auto& s : segments) {
+    if (!finite(s[0], s[1], s[2], s[3])) continue;
+    cairo_move_to(cr, map.pixel_x(s[0]), map.pixel_y(s[1]));
+    cairo_line_to(cr, map.pixel_x(s[2]), map.pixel_y(s[3]));
+  }
+  cairo_stroke(cr);
+}
+
 /// Fills the domain (even-odd, so holes stay white) and strokes its outline.
 void draw_outline(cairo_t* cr, const CrackMapInput& input, const CrackMapTransform& map, bool fill) {
   if (fill) {
@@ -147,12 +158,7 @@ void draw_outline(cairo_t* cr, const CrackMapInput& input, const CrackMapTransfo
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   set_colour(cr, outline_colour);
-  for (const auto& s : input.outline) {
-    if (!finite(s[0], s[1], s[2], s[3])) continue;
-    cairo_move_to(cr, map.pixel_x(s[0]), map.pixel_y(s[1]));
-    cairo_line_to(cr, map.pixel_x(s[2]), map.pixel_y(s[3]));
-  }
-  cairo_stroke(cr);
+  stroke_segments(cr, input.outline, map);
 }
 
 /// Strokes the cracks, the most frequent mode first so that the rarer ones stay visible.
@@ -178,6 +184,15 @@ void draw_cracks(cairo_t* cr, const CrackMapInput& input, const CrackMapTransfor
     }
     cairo_stroke(cr);
   }
+}
+
+/// Strokes the pre-existing joint traces, thinner than the cracks.
+void draw_joints(cairo_t* cr, const CrackMapInput& input, const CrackMapTransform& map) {
+  if (input.joints.empty()) return;
+  cairo_set_line_width(cr, std::max(1.0, 1.2 * map.unit));
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  set_colour(cr, joint_colour);
+  stroke_segments(cr, input.joints, map);
 }
 
 /// Scale bar with its right end at `right`, bar top at `y`: four alternating blocks, labelled
@@ -216,13 +231,25 @@ void draw_legend(cairo_t* cr, const CrackMapInput& input, const CrackMapTransfor
   set_font(cr, 19.0 * map.unit, false);
   std::size_t total = 0;
   for (const std::size_t count : counts) total += count;
-  if (total == 0) {
-    draw_text(cr, "no cracks", left, baseline, Align::left, muted_ink);
-    return;
-  }
   const double swatch = 34.0 * map.unit;
   const double middle = baseline - 6.5 * map.unit;
   double x = left;
+  if (!input.joints.empty()) {
+    set_colour(cr, joint_colour);
+    cairo_set_line_width(cr, 3.0 * map.unit);
+    cairo_move_to(cr, x, middle);
+    cairo_line_to(cr, x + swatch, middle);
+    cairo_stroke(cr);
+    x += swatch + 12.0 * map.unit;
+    x += draw_text(cr, "Joints", x, baseline, Align::left, ink) + 9.0 * map.unit;
+    set_font(cr, 19.0 * map.unit, true);
+    x += draw_text(cr, grouped(input.joints.size()), x, baseline, Align::left, ink) + 40.0 * map.unit;
+    set_font(cr, 19.0 * map.unit, false);
+  }
+  if (total == 0) {
+    draw_text(cr, "no cracks", x, baseline, Align::left, muted_ink);
+    return;
+  }
   for (std::size_t style = 0; style < mode_styles.size(); ++style) {
     if (style == 3 && counts[style] == 0) continue;  // "Other" only when present
     if (style < 3 && input.mode_labels[style].empty()) continue;  // a mode the engine does not have
@@ -303,6 +330,7 @@ void write_crack_map(const std::filesystem::path& file, const CrackMapInput& inp
   const std::size_t total = input.cracks.size();
 
   draw_outline(cr, input, map, true);
+  draw_joints(cr, input, map);
   draw_cracks(cr, input, map, counts);
   draw_outline(cr, input, map, false);
 

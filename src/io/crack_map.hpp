@@ -22,6 +22,9 @@ struct CrackMapInput {
   std::string title;                           ///< e.g. "blast_small — t = 0.300 ms"
   std::vector<std::array<double, 4>> outline;  ///< boundary segments x0, y0, x1, y1 [m] (outer boundary and hole walls)
   std::vector<CrackSegment> cracks;            ///< broken joints
+  /// Pre-existing joint traces x0, y0, x1, y1 [m] (a discrete fracture network), drawn in dark
+  /// grey under the cracks, with their count in the legend.
+  std::vector<std::array<double, 4>> joints;
   /// What the count at the top right counts ("Broken joints: N"; "Broken bonds" for particles).
   std::string count_label = "Broken joints";
   /// Legend names of modes 1, 2 and 3 (the FDEM's fracture modes unless replaced; the bonded

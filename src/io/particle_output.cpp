@@ -135,8 +135,9 @@ void write_bonds_vtu(const dem::BondedParticleModel& model, const dem::ParticleS
 
 void write_bond_cracks_png(const dem::BondedParticleModel& model, const dem::ParticleSet& reference,
                            const dem::PackingParameters& packing, const std::string& title,
-                           const std::filesystem::path& file) {
+                           const std::filesystem::path& file, const std::vector<dfn::JointTrace>& joints) {
   CrackMapInput input;
+  for (const dfn::JointTrace& trace : joints) input.joints.push_back({trace.start_x, trace.start_y, trace.end_x, trace.end_y});
   input.title = title;
   input.count_label = "Broken bonds";
   input.mode_labels = {"Tension", "Shear", ""};

@@ -10,6 +10,7 @@
 #include "dem/bonded_particle_model.hpp"
 #include "dem/fragments.hpp"
 #include "dem/packing.hpp"
+#include "dfn/joint_network.hpp"
 #include "io/vtk_writer.hpp"
 
 namespace brisance::io {
@@ -49,10 +50,11 @@ void write_bonds_vtu(const dem::BondedParticleModel& model, const dem::ParticleS
 
 /// Writes cracks.png: the domain and hole outlines and each broken bond as a segment across the
 /// bond (perpendicular to the centre line, through the contact point, as wide as the bond,
-/// 2 R_bar), at t = 0 positions, coloured by mode (tension as mode I, shear as mode II).
+/// 2 R_bar), at t = 0 positions, coloured by mode (tension as mode I, shear as mode II), over
+/// the joint traces `joints` in dark grey.
 void write_bond_cracks_png(const dem::BondedParticleModel& model, const dem::ParticleSet& reference,
                            const dem::PackingParameters& packing, const std::string& title,
-                           const std::filesystem::path& file);
+                           const std::filesystem::path& file, const std::vector<dfn::JointTrace>& joints = {});
 
 /// Writes fragments.csv: id, particles, area, mass, centroid_x, centroid_y, equivalent_diameter,
 /// velocity_x, velocity_y, largest first.

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "io/scenario_joints.hpp"
 
 namespace brisance::io {
 namespace {
@@ -166,6 +167,11 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     hole.liner = h.boolean("liner");
     scenario.holes.push_back(std::move(hole));
   }
+
+  scenario.joint_sets = read_joint_sets(document);
+  if (!particles && !scenario.joint_sets.empty())
+    throw InputError(fmt::format("{}: [[joint_set]] is modelled by [solver] method = \"bonded_particles\" only so far",
+                                 document.array("joint_set").front().where("")));
 
   const Section m = document.section("mesh");
   if (!particles) {

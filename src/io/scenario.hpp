@@ -11,6 +11,7 @@
 #include "analysis/probes.hpp"
 #include "dem/dem_parameters.hpp"
 #include "dem/packing.hpp"
+#include "dfn/joint_network.hpp"
 #include "explosive/chapman_jouguet.hpp"
 #include "fdem/model_setup.hpp"
 #include "insitu/far_field.hpp"
@@ -94,6 +95,8 @@ struct Scenario {
   std::vector<std::string> ignored;
   mesh::DomainShape domain;
   std::vector<HoleSpec> holes;
+  /// [[joint_set]]: joint sets cut into the rock (bonded_particles only, so far; io/scenario_joints.hpp).
+  std::vector<dfn::JointSetSpec> joint_sets;
   MeshSpec mesh;
   material::ElasticMaterial rock;
   double damping_ratio = 0.0;                ///< element viscous damping k_μ

@@ -8,6 +8,7 @@
 #include "fdem/model_setup.hpp"
 #include "fracture/softening.hpp"
 #include "io/scenario.hpp"
+#include "io/scenario_joints.hpp"
 
 namespace brisance::io {
 namespace {
@@ -125,6 +126,8 @@ ParameterSchema make_schema() {
                                                                        "|F_s|/A reaches it (Table 3)");
   number("bonded_particles.damping", D::dimensionless, "0", "PFC local damping alpha in [0, 1): 0 for blasts (waves), "
                                                             "0.7 for quasi-static loading");
+
+  declare_joint_set_keys(s);
 
   for (const char* side : {"left", "right", "top", "bottom", "outer"})
     text(std::string("boundary.") + side, "free",

@@ -361,6 +361,111 @@ class BondedParticleInputTest(unittest.TestCase):
         self.assertIn("no mesh", result.stderr)
 
 
+JOINT_SETS = """
+[[joint_set]]                 # one vertical, fully persistent, open joint (at x = 0.0457 m for seed 1)
+orientation = 90
+mean_spacing = "0.15 m"
+spacing_distribution = "constant"
+aperture = "0.5 mm"
+seed = 1
+"""
+
+BRIDGED_SET = """
+[[joint_set]]                 # seed 004's first set's direction, scaled, with rock bridges
+orientation = "7 deg"
+mean_spacing = "60 mm"
+aperture = "0.02 mm"
+trace_length = "50 mm"
+rock_bridge = "20 mm"
+friction_angle = 33
+"""
+
+
+def read_joints(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+class BondedParticleJointTest(unittest.TestCase):
+    """[[joint_set]]: joint traces cut the bonds, and the pairs across them are smooth joints."""
+
+    def joint_scenario(self, name, extra):
+        path = WORK / name
+        path.write_text(example_text() + extra)
+        return path
+
+    def test_joint_summary_and_files(self):
+        plain, _, plain_summary = run_example("no_joints", ['run.end_time="2 us"'])
+        self.assertEqual(plain.returncode, 0, describe(plain))
+        result, out, summary = run_example("joints", ['run.end_time="2 us"'],
+                                           scenario=self.joint_scenario("joints.toml", JOINT_SETS + BRIDGED_SET))
+        self.assertEqual(result.returncode, 0, describe(result))
+        joints = summary["joints"]
+        self.assertEqual(len(joints["sets"]), 2)
+        traces = read_joints(out / "joints.csv")
+        self.assertEqual(joints["traces"], len(traces))
+        self.assertEqual(joints["traces"], sum(s["traces"] for s in joints["sets"]))
+        self.assertAlmostEqual(joints["total_trace_length"], sum(t["length"] for t in traces), delta=1e-8)
+        self.assertAlmostEqual(joints["sets"][0]["trace_length"], 0.2, delta=1e-12, msg="one line across the square")
+        self.assertAlmostEqual(joints["sets"][1]["persistence"], 50 / 70, delta=1e-12)
+        for t in traces:
+            for x, y in ((t["start_x"], t["start_y"]), (t["end_x"], t["end_y"])):
+                self.assertLessEqual(max(abs(x), abs(y)), 0.1 + 1e-12, "traces are clipped to the domain")
+            if t["set"] == 1:
+                angle = math.degrees(math.atan2(t["end_y"] - t["start_y"], t["end_x"] - t["start_x"]))
+                self.assertAlmostEqual(angle, 7.0, delta=1e-6)
+        # The same packing (from the cache): the bonds the traces cut are exactly those missing.
+        self.assertTrue(summary["packing"]["from_cache"])
+        self.assertGreater(joints["bonds_skipped"], 50)
+        self.assertEqual(summary["particles"]["bonds"] + joints["bonds_skipped"], plain_summary["particles"]["bonds"])
+        self.assertGreaterEqual(joints["smooth_joint_contacts"], joints["bonds_skipped"])
+        with open(out / "energy.csv") as f:
+            self.assertIn("joint_strain", f.readline().strip().split(","))
+        self.assertIn("joint_strain", summary["energy"])
+        self.assertEqual((out / "cracks.png").read_bytes()[:8], b"\x89PNG\r\n\x1a\n")
+        self.assertNotIn("joints", plain_summary)
+
+    def test_an_open_joint_shields_the_rock_beyond_it(self):
+        """Seed 004: the wave that reaches the empty space between joint walls loses its energy and breaks little
+        beyond. A vertical open joint 46 mm from the hole: no bond breaks beyond it (measured 0 of 742), while the
+        same strip on the other side breaks as without the joint (31 of 746; 28 without any joint)."""
+        result, out, summary = run_example("open_joint", scenario=self.joint_scenario("open_joint.toml", JOINT_SETS))
+        self.assertEqual(result.returncode, 0, describe(result))
+        (trace,) = read_joints(out / "joints.csv")
+        joint_x = trace["start_x"]
+        self.assertTrue(0.03 < joint_x < 0.07, f"seed 1 puts the joint at x = {joint_x} m")
+        bonds = meshio.read(out / "bonds.vtu")
+        lines = bonds.cells[0].data
+        broken = np.concatenate(bonds.cell_data["broken"]).astype(bool)
+        middle_x = 0.5 * (bonds.points[lines[:, 0], 0] + bonds.points[lines[:, 1], 0])
+        beyond, mirror = middle_x > joint_x + 0.005, middle_x < -(joint_x + 0.005)
+        self.assertGreater(broken[mirror].sum(), 10, "the pulse breaks bonds that far from the hole")
+        self.assertLessEqual(broken[beyond].sum(), 0.1 * broken[mirror].sum(),
+                             f"{broken[beyond].sum()} bonds broke beyond the open joint, {broken[mirror].sum()} on the "
+                             "other side")
+
+    def test_bad_joint_input(self):
+        def bad(extra, *needles, name="bad_joint.toml", text=None):
+            path = WORK / name
+            path.write_text((text or example_text()) + extra)
+            result = brisance("check", path)
+            self.assertEqual(result.returncode, EXIT_BAD_INPUT, describe(result))
+            for needle in needles:
+                self.assertIn(needle, result.stderr, describe(result))
+        bad(JOINT_SETS.replace('"0.15 m"', '"-1 m"'), "joint_set[0].mean_spacing", "positive")
+        bad(JOINT_SETS.replace('orientation = 90', 'orientation = "90 mm"'), "joint_set[0].orientation", "angle")
+        bad(JOINT_SETS + 'persistence = 0.5\n', "joint_set[0].persistence", "trace_length")
+        bad(BRIDGED_SET + 'persistence = 0.5\n', "joint_set[0].persistence", "not both")
+        bad(JOINT_SETS + 'friction_angle = 95\n', "joint_set[0].friction_angle")
+        bad(JOINT_SETS + 'spacing = "1 m"\n', "joint_set[0].spacing", "unknown key", "mean_spacing")
+        fdem = example_text().replace('method = "bonded_particles"', 'method = "fdem"')
+        bad(JOINT_SETS, "joint_set", "bonded_particles", text=fdem)
+        listing = brisance("--list-parameters").stdout
+        for key in ("orientation", "mean_spacing", "spacing_distribution", "aperture", "trace_length", "rock_bridge",
+                    "persistence", "friction_angle", "cohesion", "normal_stiffness", "shear_stiffness", "seed"):
+            self.assertIn(f"joint_set[].{key}", listing)
+
+
 if __name__ == "__main__":
     if len(sys.argv) < 2 or not os.access(sys.argv[1], os.X_OK):
         sys.exit(f"usage: {sys.argv[0]} /path/to/brisance [unittest options]")

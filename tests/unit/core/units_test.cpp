@@ -76,6 +76,7 @@ TEST(Units, ConvertsEveryUnitToSi) {
       {"27 kPa/m", Dimension::stress_gradient, 27e3},
       {"0.027 MPa/m", Dimension::stress_gradient, 27e3},
       {"27000 Pa/m", Dimension::stress_gradient, 27e3},
+      {"10 GPa/m", Dimension::stress_gradient, 10e9},
   };
   for (const auto& c : cases) {
     EXPECT_NEAR(parsed(c.text, c.dimension), c.expected, 1e-12 * std::abs(c.expected)) << c.text;

@@ -59,6 +59,8 @@ TEST(ParticleStress, PressedPairAgainstTheClosedForm) {
     pairs.particle_b = {1};
     pairs.contact_shear_force = {0.0};
     pairs.bond = {no_bond};
+    pairs.joint = {no_joint};
+    pairs.joint_closure = {0.0};
     const BondSet bonds;
     const ParticleStresses stress = particle_stresses(particles, pairs, bonds, parameters, porosity);
     const double force = parameters.contact.youngs_modulus * model_thickness * overlap;
@@ -86,6 +88,8 @@ TEST(ParticleStress, BondInTensionPullsBothDisks) {
   pairs.particle_b = {1};
   pairs.contact_shear_force = {0.0};
   pairs.bond = {0};
+  pairs.joint = {no_joint};
+  pairs.joint_closure = {0.0};
   const ParticleStresses stress = particle_stresses(particles, pairs, bonds, testing::table3_parameters(), 0.0);
   const double expected = tension * (radius + 0.5 * gap) / (std::numbers::pi * radius * radius * model_thickness);
   EXPECT_NEAR(stress.xx[0], expected, 1e-9 * expected);
