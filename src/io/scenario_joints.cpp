@@ -41,6 +41,8 @@ void declare_joint_set_keys(ParameterSchema& s) {
                                                                 "closed joint carries load like the rock");
   number("shear_stiffness", D::stress_gradient, std::nullopt, "joint shear stiffness k_s; default: each pair's "
                                                                "parallel-bond ks_bar");
+  s.declare({"joint_set[].enabled", K::boolean, D::dimensionless, "true",
+             "false leaves the set out (e.g. a study's intact-rock runs of a jointed base scenario)", {}});
   s.declare({"joint_set[].seed", K::integer, D::dimensionless, "1",
              "random seed of the set's spacings and rock bridges (mixed with the set's index, so sets of one seed "
              "still differ)", {}});
@@ -100,7 +102,7 @@ std::vector<dfn::JointSetSpec> read_joint_sets(const ScenarioDocument& document)
     } catch (const InputError& error) {
       j.fail("orientation", error.what());
     }
-    sets.push_back(spec);
+    if (j.boolean("enabled")) sets.push_back(spec);
   }
   return sets;
 }

@@ -424,6 +424,12 @@ class BondedParticleJointTest(unittest.TestCase):
         self.assertIn("joint_strain", summary["energy"])
         self.assertEqual((out / "cracks.png").read_bytes()[:8], b"\x89PNG\r\n\x1a\n")
         self.assertNotIn("joints", plain_summary)
+        # enabled = false leaves a set out, as a study's intact runs of a jointed base do.
+        result, _, summary = run_example("one_set", ['run.end_time="2 us"', "joint_set[0].enabled=false"],
+                                         scenario=self.joint_scenario("joints.toml", JOINT_SETS + BRIDGED_SET))
+        self.assertEqual(result.returncode, 0, describe(result))
+        self.assertEqual(len(summary["joints"]["sets"]), 1)
+        self.assertAlmostEqual(summary["joints"]["sets"][0]["persistence"], 50 / 70, delta=1e-12)
 
     def test_an_open_joint_shields_the_rock_beyond_it(self):
         """Seed 004: the wave that reaches the empty space between joint walls loses its energy and breaks little
