@@ -27,6 +27,8 @@ HoleLining hole_lining(const Packing& packing, std::size_t hole) {
   const std::size_t count = disks.size();
   lining.particles = disks;
   lining.share.resize(count);
+  for (const ParticleIndex i : disks)
+    lining.initial_distance.push_back(std::hypot(particles.x[i] - spec.x, particles.y[i] - spec.y));
   for (std::size_t k = 0; k < count; ++k) {
     double before = angle(disks[(k + count - 1) % count]), after = angle(disks[(k + 1) % count]);
     const double here = angle(disks[k]);
@@ -35,6 +37,23 @@ HoleLining hole_lining(const Packing& packing, std::size_t hole) {
     lining.share[k] = count == 1 ? 2.0 * std::numbers::pi * lining.radius : 0.5 * lining.radius * (after - before);
   }
   return lining;
+}
+
+double current_hole_radius(const HoleLining& lining, const ParticleSet& particles) {
+  double weighted = 0.0, total = 0.0;
+  for (std::size_t k = 0; k < lining.particles.size(); ++k) {
+    const ParticleIndex i = lining.particles[k];
+    const double distance = std::hypot(particles.x[i] - lining.centre_x, particles.y[i] - lining.centre_y);
+    weighted += lining.share[k] * (distance - lining.initial_distance[k]);
+    total += lining.share[k];
+  }
+  return lining.radius + (total > 0.0 ? weighted / total : 0.0);
+}
+
+double adiabatic_factor(const HoleLining& lining, const ParticleSet& particles, double gamma) {
+  const double widened = current_hole_radius(lining, particles);
+  if (!(widened > lining.radius)) return 1.0;  // products only expand: no recompression
+  return std::pow(lining.radius / widened, 2.0 * gamma);
 }
 
 void apply_hole_pressure(const HoleLining& lining, ParticleSet& particles, double pressure) {

@@ -21,7 +21,16 @@ struct HoleLining {
   double radius = 0.0;                    ///< a [m]
   std::vector<ParticleIndex> particles;   ///< by ascending angle about the centre
   std::vector<double> share;              ///< s_i [m], summing to 2 pi a
+  std::vector<double> initial_distance;   ///< r_i: each disk's centre distance from the hole centre at genesis [m]
 };
+
+/// The hole's current radius from its lining, a' = a + sum_i s_i (r_i' - r_i) / (2 pi a): the
+/// share-weighted mean radial displacement of the lining disks added to the nominal radius [m].
+double current_hole_radius(const HoleLining& lining, const ParticleSet& particles);
+
+/// The adiabatic factor of the products in a widened hole, min(1, (a / a')^(2 gamma)) = min(1,
+/// (V0/V)^gamma) (seed 001 eq. 7): 1 while the hole has not widened (the products only expand).
+double adiabatic_factor(const HoleLining& lining, const ParticleSet& particles, double gamma);
 
 /// The lining of hole `hole` (0-based) of a packing. Throws InputError for a hole it does not
 /// have or one that no disk lines.

@@ -37,6 +37,10 @@ struct ChapmanJouguetCharge {
   double rise_time = 25e-6;          ///< t_r [s], 0.02–0.03 ms (seed 001)
   WallPulse pulse = WallPulse::seed001;  ///< the shape and peak of the wall pulse
   double fall_time = 0.0;            ///< seed004: fall from P_max to 0 [s]; 0 = rise_time
+  /// The wall pressure falls as the products expand, p = p_pulse(t) min(1, (V0/V)^gamma) with V
+  /// the hole's current area (seed 001 eq. 7's adiabat; the products only expand). The seeds'
+  /// prescribed pulses leave it out; the bonded-particle engine applies it (dem/hole_pressure.hpp).
+  bool adiabatic_expansion = false;
 
   /// Pressure of the products as they begin to expand, p_e = ρ_e D² / (2 (1 + γ)) [Pa] (eq. 3).
   double detonation_pressure() const {

@@ -44,6 +44,7 @@ struct HoleLoad {
   dem::HoleLining lining;
   explosive::PressureHistory history;
   double delay = 0.0;
+  double adiabatic_gamma = 0.0;  ///< > 0: the pressure follows the products' adiabat as the hole widens
 };
 
 /// Forces added from outside the pair loop to some disks, kept until the next evaluation so that
@@ -237,6 +238,8 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
       HoleLoad load{lining, explosive::StepPressure{0.0, 0.0}, hole.delay};
       if (const auto charge = resolve_charge(scenario, hole)) {
         load.history = charge->wall_pulse();
+        if (charge->adiabatic_expansion) load.adiabatic_gamma = charge->gamma;
+        entry["adiabatic_expansion"] = charge->adiabatic_expansion;
         entry["detonation_pressure"] = charge->detonation_pressure();
         entry["borehole_pressure"] = charge->borehole_pressure();
         entry["peak_pressure"] = charge->peak_pressure();
@@ -299,8 +302,11 @@ void run_bonded_particles(const Scenario& scenario, const RunOptions& options) {
     dashpots.account(disks, time_step);
     if (alpha > 0.0) damping.account(disks, time_step);
     blast.record(disks, [&](dem::ParticleSet& target) {
-      for (const HoleLoad& load : hole_loads)
-        dem::apply_hole_pressure(load.lining, target, explosive::evaluate(load.history, time - load.delay));
+      for (const HoleLoad& load : hole_loads) {
+        double pressure = explosive::evaluate(load.history, time - load.delay);
+        if (load.adiabatic_gamma > 0.0) pressure *= dem::adiabatic_factor(load.lining, target, load.adiabatic_gamma);
+        dem::apply_hole_pressure(load.lining, target, pressure);
+      }
     });
     dashpots.record(disks, [&](dem::ParticleSet& target) {
       for (const dem::BoundaryLayer& layer : layers) dem::apply_dashpots(layer, impedance, target);

@@ -57,6 +57,7 @@ explosive::ChapmanJouguetCharge read_explosive(const Section& e) {
   if (e.has("detonation_velocity") || charge.detonation_velocity == 0.0)
     charge.detonation_velocity = positive(e, "detonation_velocity");
   charge.gamma = positive(e, "gamma");
+  charge.adiabatic_expansion = e.boolean("adiabatic_expansion");
   charge.charge_diameter = e.optional_number("charge_diameter").value_or(0.0);
   charge.peak_factor = positive(e, "peak_factor");
   charge.rise_time = positive(e, "rise_time");

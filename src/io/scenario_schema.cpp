@@ -160,6 +160,10 @@ ParameterSchema make_schema() {
   text("explosive.*.base", std::nullopt, "built-in explosive whose density and detonation velocity are the defaults");
   number("explosive.*.density", D::density, std::nullopt, "explosive density ρ_e");
   number("explosive.*.detonation_velocity", D::velocity, std::nullopt, "detonation velocity D");
+  s.declare({"explosive.*.adiabatic_expansion", K::boolean, D::dimensionless, "false",
+             "bonded particles: the wall pressure falls as the hole widens, p = p_pulse(t) min(1, (V0/V)^gamma) with V "
+             "the hole's area from its lining disks' mean radial displacement (the products' adiabat, seed 001 eq. 7); "
+             "false applies the pulse as given, whatever the hole does (seed 004)", {}});
   number("explosive.*.gamma", D::dimensionless, "3", "adiabatic exponent of the products γ (seed 001 eq. 3)");
   number("explosive.*.charge_diameter", D::length, std::nullopt,
          "charge diameter d_e (default: the hole diameter, fully coupled); decoupling (d_e/d_b)^(2γ), eq. 4");

@@ -84,5 +84,38 @@ TEST(HoleCarving, DeletesTheDisksInsideAndLinesTheWall) {
   EXPECT_THROW(carve_holes(whole, {{0.0079, 0.0, 0.004}}), InputError) << "a hole that does not fit";
 }
 
+TEST(HolePressure, AdiabaticFactorFollowsTheHolesArea) {
+  // Moving every lining disk out by u widens the hole to a + u exactly, and the products' pressure
+  // falls as (V0/V)^gamma = (a/(a+u))^(2 gamma) (seed 001 eq. 7); moving them in changes nothing
+  // (the products only expand); moving half of the wall's shares out by u widens it by u/2.
+  PackingShape shape;
+  shape.kind = PackingShape::Kind::rectangle;
+  shape.width = 0.012;
+  shape.height = 0.012;
+  const Packing carved = carve_holes(generate_packing(testing::seed004_packing(shape)), {{0.0, 0.0, 0.004}});
+  const HoleLining lining = hole_lining(carved, 0);
+  const double a = lining.radius, u = 0.2e-3;
+  auto moved = [&](double outward, bool half) {
+    ParticleSet disks = carved.particles;
+    double share = 0.0;
+    for (std::size_t k = 0; k < lining.particles.size(); ++k) {
+      if (half && share >= std::numbers::pi * a) break;
+      share += lining.share[k];
+      const ParticleIndex i = lining.particles[k];
+      const double r = lining.initial_distance[k];
+      disks.x[i] += outward * disks.x[i] / r;
+      disks.y[i] += outward * disks.y[i] / r;
+    }
+    return std::pair{disks, share};
+  };
+  EXPECT_DOUBLE_EQ(adiabatic_factor(lining, carved.particles, 3.0), 1.0);
+  const auto [out, all] = moved(u, false);
+  EXPECT_NEAR(current_hole_radius(lining, out), a + u, 1e-15);
+  EXPECT_NEAR(adiabatic_factor(lining, out, 3.0), std::pow(a / (a + u), 6.0), 1e-12);
+  EXPECT_DOUBLE_EQ(adiabatic_factor(lining, moved(-u, false).first, 3.0), 1.0);
+  const auto [half, share] = moved(u, true);
+  EXPECT_NEAR(current_hole_radius(lining, half), a + u * share / (2.0 * std::numbers::pi * a), 1e-15);
+}
+
 }  // namespace
 }  // namespace brisance::dem
