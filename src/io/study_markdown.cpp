@@ -64,7 +64,7 @@ void write_study_markdown(const Study& study, const std::vector<StudyRun>& runs,
   if (!report.introduction.empty()) md << report.introduction << "\n\n";
 
   // How each run was made, from its summary.json.
-  md << "## Runs\n\n| run | triangles | time step [s] | steps | in-situ relaxation steps | wall time [s] | exit |\n"
+  md << "## Runs\n\n| run | triangles or particles | time step [s] | steps | in-situ relaxation steps | wall time [s] | exit |\n"
         "|---|---|---|---|---|---|---|\n";
   double total_wall = 0.0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -81,7 +81,9 @@ void write_study_markdown(const Study& study, const std::vector<StudyRun>& runs,
     };
     const double wall = value("/run/wall_seconds");
     if (std::isfinite(wall)) total_wall += wall;
-    md << "| " << run_label(study, runs[r]) << " | " << number(value("/mesh/triangles")) << " | "
+    // FDEM runs count triangles, bonded-particle runs disks.
+    const double elements = std::isfinite(value("/mesh/triangles")) ? value("/mesh/triangles") : value("/particles/count");
+    md << "| " << run_label(study, runs[r]) << " | " << number(elements) << " | "
        << number(value("/run/time_step")) << " | " << number(value("/run/steps")) << " | "
        << number(value("/in_situ/steps")) << " | " << number(wall) << " | " << exit_codes[r] << " |\n";
   }
