@@ -115,6 +115,28 @@ WallStiffness wall_stiffness(const LinearContactParameters& contact) {
   return {normal, normal / contact.stiffness_ratio};
 }
 
+namespace {
+
+/// False when the disk surely misses the wall (a cheap test before wall_geometry, which most
+/// disks of a packing fail: only the outer ring touches the vessel).
+inline bool may_touch(const Wall& wall, double x, double y, double radius) {
+  const double to_x = x - wall.start_x, to_y = y - wall.start_y;
+  if (wall.shape == WallShape::segment) {
+    // The distance to the segment is at least that to its line, |side|.
+    const double side = to_x * wall.normal_x + to_y * wall.normal_y;
+    return side > 0.0 && side < radius;
+  }
+  const double distance2 = to_x * to_x + to_y * to_y;
+  if (wall.shape == WallShape::container) {
+    const double inner = wall.radius - radius;  // touching needs distance > R_c - r
+    return inner <= 0.0 || distance2 > inner * inner;
+  }
+  const double outer = wall.radius + radius;  // obstacle: touching needs distance < R_o + r
+  return distance2 < outer * outer;
+}
+
+}  // namespace
+
 void apply_walls(WallSet& walls, ParticleSet& particles, const LinearContactParameters& contact, double time_step) {
   const WallStiffness stiffness = wall_stiffness(contact);
   std::vector<std::int32_t> next_wall;
@@ -137,6 +159,7 @@ void apply_walls(WallSet& walls, ParticleSet& particles, const LinearContactPara
     wall.contact_count = 0;
     const std::int32_t wall_index = static_cast<std::int32_t>(w);
     for (std::size_t i = 0; i < count; ++i) {
+      if (!may_touch(wall, particles.x[i], particles.y[i], particles.radius[i])) continue;
       const WallGeometry geometry = wall_geometry(wall, particles.x[i], particles.y[i], particles.radius[i]);
       if (!(geometry.overlap > 0.0)) continue;
       const ParticleIndex particle = static_cast<ParticleIndex>(i);
