@@ -122,16 +122,19 @@ namespace {
 inline bool may_touch(const Wall& wall, double x, double y, double radius) {
   const double to_x = x - wall.start_x, to_y = y - wall.start_y;
   if (wall.shape == WallShape::segment) {
-    // The distance to the segment is at least that to its line, |side|.
+    // The distance to the segment is at least that to its line, |side|; side < r is exactly
+    // wall_geometry's r - side > 0 in floating point.
     const double side = to_x * wall.normal_x + to_y * wall.normal_y;
     return side > 0.0 && side < radius;
   }
+  // Circles: compared in squares, with a margin of 1e-9 so that no disk that wall_geometry would
+  // find touching by a rounding-level overlap is turned away (the packings stay bit for bit).
   const double distance2 = to_x * to_x + to_y * to_y;
   if (wall.shape == WallShape::container) {
-    const double inner = wall.radius - radius;  // touching needs distance > R_c - r
+    const double inner = (wall.radius - radius) * (1.0 - 1e-9);  // touching needs distance > R_c - r
     return inner <= 0.0 || distance2 > inner * inner;
   }
-  const double outer = wall.radius + radius;  // obstacle: touching needs distance < R_o + r
+  const double outer = (wall.radius + radius) * (1.0 + 1e-9);  // obstacle: touching needs distance < R_o + r
   return distance2 < outer * outer;
 }
 
