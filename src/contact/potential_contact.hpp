@@ -23,6 +23,11 @@
 /// to zero and carry no net torque (to round-off), and energy is conserved up to the
 /// integrator's O(Δt²) error.
 ///
+/// Both terms need only line integrals and the area and first moment of each region C ∩ S_k,
+/// which Green's theorem gives from the regions' boundaries (immerse): the overlap polygon is
+/// never built or clipped. tests/unit/contact/polygon_contact_reference.hpp keeps the clipping
+/// evaluation as an independent check.
+///
 /// The force grows with penetration up to about a quarter of the triangle height (then the
 /// potential flattens towards the centroid); the energy grows until full overlap. Choose the
 /// penalty so that overlaps stay a small fraction of the element size.
@@ -43,15 +48,56 @@ struct ImmersionTerms {
   std::array<Point, 3> target_gradient{};     ///< ∂energy/∂t_i [m]
 };
 
+/// Where the corners of one triangle lie relative to the edge lines of another:
+/// sides[m][k] = (e_{k+1} − e_k) × (p_m − e_k), twice the signed area of (e_k, e_{k+1}, p_m),
+/// positive when corner m lies left of (inside) edge k.
+using EdgeSides = std::array<std::array<double, 3>, 3>;
+
+inline EdgeSides edge_sides(const TriangleCorners& points, const TriangleCorners& edges) {
+  EdgeSides sides;
+  for (int k = 0; k < 3; ++k) {
+    const Point origin = edges[k], direction = edges[(k + 1) % 3] - edges[k];
+    for (int m = 0; m < 3; ++m) sides[m][k] = cross(direction, points[m] - origin);
+  }
+  return sides;
+}
+
+/// True when some edge line of the triangle whose sides these are leaves all three points on or
+/// outside it (touching counts as separated).
+inline bool separated_by_an_edge(const EdgeSides& sides) {
+  for (int k = 0; k < 3; ++k)
+    if (sides[0][k] <= 0.0 && sides[1][k] <= 0.0 && sides[2][k] <= 0.0) return true;
+  return false;
+}
+
 namespace detail {
 
-/// ∫ φ_T N dΓ along the contactor edge p0 → p1 over the part inside T, with N = 1 − u and u the
-/// linear shape functions of the edge (u ∈ [0, 1]), returned as ∫φ(1 − u) du and ∫φ u du.
-/// φ_T restricted to the edge is the lower envelope of the three linear functions
-/// f_k(u) = 3 a_k(P(u))/A, clipped where any is negative (outside T). Between the envelope's
-/// breakpoints φ N is quadratic in u, so Simpson's rule on each piece is exact.
-inline std::array<double, 2> edge_potential_integrals(const std::array<double, 3>& start_value,
-                                                      const std::array<double, 3>& end_value) {
+/// A straight piece p → q of the boundary of the region C ∩ S_k, k = `region`, oriented with the
+/// region on its left.
+struct BoundarySegment {
+  Point p, q;
+  int region;
+};
+
+/// The boundary pieces of the three regions C ∩ S_k: at most four per contactor edge, one per
+/// target edge and two per line G t_i.
+struct RegionBoundaries {
+  std::array<BoundarySegment, 21> segment;
+  int count = 0;
+  void add(Point p, Point q, int region) { segment[count++] = {p, q, region}; }
+};
+
+/// The contactor edge p0 → p1 in the target's potential, with f_k(u) = 3 a_k(P(u))/A the three
+/// linear functions whose lower envelope is φ_T on the edge (clipped where any is negative,
+/// outside T; a point on T's boundary counts as inside). Returns ∫φ_T N dΓ with N = 1 − u and u
+/// the edge's linear shape functions, as ∫φ(1 − u) du and ∫φ u du: between the envelope's
+/// breakpoints φ N is quadratic in u, so Simpson's rule on each piece is exact. Each piece lies
+/// in one sub-triangle S_k, the envelope's minimiser there, and is a boundary piece of C ∩ S_k;
+/// on a line G t_i, where two tie, it goes to the one that C extends into: the smaller slope
+/// `inward_slope[k]` of f_k along the edge's inward normal.
+inline std::array<double, 2> contactor_edge(const std::array<double, 3>& start_value, const std::array<double, 3>& end_value,
+                                            const std::array<double, 3>& inward_slope, Point p0, Point p1,
+                                            RegionBoundaries& boundaries) {
   double low = 0.0, high = 1.0;
   for (int k = 0; k < 3; ++k) {
     const double f0 = start_value[k], f1 = end_value[k];
@@ -75,15 +121,14 @@ inline std::array<double, 2> edge_potential_integrals(const std::array<double, 3
   }
   breaks[count++] = high;
 
-  auto potential = [&](double u) {
-    double value = start_value[0] + (end_value[0] - start_value[0]) * u;
-    for (int k = 1; k < 3; ++k) value = std::min(value, start_value[k] + (end_value[k] - start_value[k]) * u);
-    return value;
-  };
+  auto value = [&](int k, double u) { return start_value[k] + (end_value[k] - start_value[k]) * u; };
+  auto potential = [&](double u) { return std::min({value(0, u), value(1, u), value(2, u)}); };
+  const Point edge = p1 - p0;
   // φ is linear on each piece, so its midpoint value is the mean of the ends: Simpson needs only
   // the breakpoint values, each shared by two pieces.
   double integral_start = 0.0, integral_end = 0.0;
   double u0 = breaks[0], phi0 = potential(u0);
+  Point q0 = p0 + u0 * edge;
   for (int piece = 1; piece < count; ++piece) {
     const double u1 = breaks[piece], middle = 0.5 * (u0 + u1);
     const double phi1 = potential(u1), phi_middle = 0.5 * (phi0 + phi1);
@@ -91,107 +136,150 @@ inline std::array<double, 2> edge_potential_integrals(const std::array<double, 3
     const double moment_u = weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
     integral_end += moment_u;
     integral_start += weight * (phi0 + 4.0 * phi_middle + phi1) - moment_u;
+    int region = 0;
+    double best = value(0, middle);
+    for (int k = 1; k < 3; ++k) {
+      const double f = value(k, middle);
+      if (f < best || (f == best && inward_slope[k] < inward_slope[region])) best = f, region = k;
+    }
+    const Point q1 = p0 + u1 * edge;
+    boundaries.add(q0, q1, region);
     u0 = u1;
     phi0 = phi1;
+    q0 = q1;
   }
   return {integral_start, integral_end};
 }
 
-}  // namespace detail
-
-/// The overlap C ∩ T of two counter-clockwise triangles (fewer than 3 vertices when they do not
-/// overlap); a clip is skipped when the line leaves every vertex inside (the common shallow case).
-inline SmallPolygon triangle_overlap(const TriangleCorners& contactor, const TriangleCorners& target) {
-  SmallPolygon overlap = polygon_of(contactor);
-  for (int k = 0; k < 3; ++k) {
-    const Point origin = target[k], direction = target[(k + 1) % 3] - target[k];
-    bool all_inside = true;
-    for (int v = 0; v < overlap.count; ++v) all_inside = all_inside && cross(direction, overlap.vertex[v] - origin) >= 0.0;
-    if (!all_inside) overlap = clip_left(overlap, origin, direction);
-    if (overlap.count < 3) return {};
-  }
-  return overlap;
+/// Adds the terms of the region C ∩ S_k, with area and first moment `region`, to the immersion:
+/// its area and moment, its energy and its part of the target gradient. `ta`, `tb` are the
+/// corners t_k, t_{k+1} in the frame of the region's moment; φ = scale · a_k on S_k.
+inline void add_sub_triangle_terms(ImmersionTerms& terms, int k, const AreaMoment& region, Point ta, Point tb,
+                                   double scale) {
+  terms.overlap_area += region.area;
+  terms.overlap_moment += region.moment;
+  // a_k(P) = ½ (tb − ta) × (P − ta) is linear in P, so ∫ a_k dA = ½ (tb − ta) × (M − A ta).
+  terms.energy += scale * 0.5 * cross(tb - ta, region.moment - region.area * ta);
+  // ∂a_k/∂ta = ½ (tb_y − P_y, P_x − tb_x) and ∂a_k/∂tb = ½ (P_y − ta_y, ta_x − P_x), integrated.
+  const double half_scale = 0.5 * scale;
+  terms.target_gradient[k] += half_scale * Point{region.area * tb.y - region.moment.y, region.moment.x - region.area * tb.x};
+  terms.target_gradient[(k + 1) % 3] +=
+      half_scale * Point{region.moment.y - region.area * ta.y, region.area * ta.x - region.moment.x};
 }
 
-/// Energy ∫_{C∩T} φ_T dA of contactor C in target T's potential and its gradient with respect to
-/// the six corners (see the file comment), given their overlap (triangle_overlap, which is the
-/// same region both ways). Both triangles counter-clockwise and of positive area.
-inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCorners& target, const SmallPolygon& overlap) {
-  ImmersionTerms terms;
-  const double target_area = 0.5 * twice_signed_area(target);
-  const double scale = 3.0 / target_area;  // φ = scale · a_k on S_k
-  // Split C ∩ T among the sub-triangles S_k = {s_{k+1} ≥ 0, s_k ≤ 0}, with s_i(P) = (G − t_i) × (P − t_i)
-  // the side of the line from G to corner i. Vertices are classified once; a piece is clipped
-  // only where a line cuts it.
-  const Point centroid = (1.0 / 3.0) * (target[0] + target[1] + target[2]);
-  std::array<bool, 3> any_positive{}, any_negative{};
-  for (int i = 0; i < 3; ++i)
-    for (int v = 0; v < overlap.count; ++v) {
-      const double side = cross(centroid - target[i], overlap.vertex[v] - target[i]);
-      any_positive[i] = any_positive[i] || side > 0.0;
-      any_negative[i] = any_negative[i] || side < 0.0;
-    }
-  for (int k = 0; k < 3; ++k) {
-    const int next = (k + 1) % 3;
-    if (!any_positive[next] || !any_negative[k]) continue;  // entirely outside S_k (up to a null set)
-    const Point ta = target[k], tb = target[next];
-    // Clip only where a line cuts the overlap, without copying it otherwise.
-    SmallPolygon first_cut, second_cut;
-    const SmallPolygon* piece = &overlap;
-    if (any_negative[next]) first_cut = clip_left(*piece, tb, centroid - tb), piece = &first_cut;
-    if (any_positive[k]) second_cut = clip_left(*piece, centroid, ta - centroid), piece = &second_cut;
-    const AreaMoment moments = area_moment(*piece);
-    if (!(moments.area > 0.0)) continue;
-    terms.overlap_area += moments.area;
-    terms.overlap_moment += moments.moment;
-    // a_k(P) = ½ (tb − ta) × (P − ta) is linear in P, so ∫ a_k dA = ½ (tb − ta) × (M − A ta).
-    terms.energy += scale * 0.5 * cross(tb - ta, moments.moment - moments.area * ta);
-    // ∂a_k/∂ta = ½ (tb_y − P_y, P_x − tb_x) and ∂a_k/∂tb = ½ (P_y − ta_y, ta_x − P_x), integrated.
-    const double half_scale = 0.5 * scale;
-    terms.target_gradient[k] +=
-        half_scale * Point{moments.area * tb.y - moments.moment.y, moments.moment.x - moments.area * tb.x};
-    terms.target_gradient[next] +=
-        half_scale * Point{moments.moment.y - moments.area * ta.y, moments.area * ta.x - moments.moment.x};
-  }
-  // φ carries 1/A_T: ∂φ/∂t_i ⊃ −(φ/A_T) ∂A_T/∂t_i, with ∂A_T/∂t_i = ½ (y_{i+1} − y_{i+2}, x_{i+2} − x_{i+1}).
-  const double area_factor = 0.5 * terms.energy / target_area;
+/// φ carries 1/A_T: ∂φ/∂t_i ⊃ −(φ/A_T) ∂A_T/∂t_i, with ∂A_T/∂t_i = ½ (y_{i+1} − y_{i+2}, x_{i+2} − x_{i+1});
+/// added to the target gradient once the energy is complete.
+inline void add_area_change_terms(ImmersionTerms& terms, const TriangleCorners& target) {
+  const double area_factor = terms.energy / twice_signed_area(target);
   for (int i = 0; i < 3; ++i) {
     const Point next = target[(i + 1) % 3], after = target[(i + 2) % 3];
     terms.target_gradient[i] -= area_factor * Point{next.y - after.y, after.x - next.x};
   }
+}
 
-  // Contactor edges inside T: ∫ φ_T N_m n ds, where n ds = (e_y, −e_x) du (outward, CCW).
-  std::array<std::array<double, 3>, 3> corner_value{};  // f_k at each contactor corner
+/// The part [low, high] of the segment from parameter 0 to 1 strictly inside the contactor, from
+/// the contactor's three edge functions at its ends (g > 0 inside); false when none is.
+inline bool strictly_inside(const std::array<double, 3>& start_side, const std::array<double, 3>& end_side, double& low,
+                            double& high) {
+  low = 0.0, high = 1.0;
+  for (int e = 0; e < 3; ++e) {
+    const double g0 = start_side[e], g1 = end_side[e];
+    if (!(g0 > 0.0) && !(g1 > 0.0)) return false;
+    if (!(g0 > 0.0)) low = std::max(low, g0 / (g0 - g1));
+    if (!(g1 > 0.0)) high = std::min(high, g0 / (g0 - g1));
+  }
+  return low < high;
+}
+
+}  // namespace detail
+
+/// Energy ∫_{C∩T} φ_T dA of contactor C in target T's potential and its gradient with respect to
+/// the six corners (see the file comment). `contactor_sides` are C's corners against T's edges,
+/// `target_sides` T's corners against C's edges (edge_sides). Both triangles counter-clockwise
+/// and of positive area, and not separated.
+///
+/// The area A_k and first moment M_k of each region C ∩ S_k come from Green's theorem over its
+/// boundary, with no polygon clipped: the pieces of C's edges inside S_k (found by the edge
+/// integrals), the part of T's edge k inside C, and the parts of the lines G t_k and G t_{k+1}
+/// inside C. Each region's sums are taken about a point of its own boundary, so that round-off
+/// scales with the region's size, as it would for a polygon clipped in place (about the centroid,
+/// a sliver's energy lost six digits). T's lines count only where
+/// strictly inside C, C's edges where inside or on T, so that an edge of C lying on a line of T
+/// (a closed crack) bounds its region once.
+inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCorners& target,
+                              const EdgeSides& contactor_sides, const EdgeSides& target_sides) {
+  ImmersionTerms terms;
+  const double target_area = 0.5 * twice_signed_area(target);
+  const double scale = 3.0 / target_area;  // φ = scale · a_k on S_k
+  const Point centroid = (1.0 / 3.0) * (target[0] + target[1] + target[2]);
+  detail::RegionBoundaries boundaries;
+
+  // Contactor edges inside T: ∫ φ_T N_m n ds, where n ds = (e_y, −e_x) du (outward, CCW); and
+  // their pieces in each S_k. f_k at contactor corner m is scale · a_k = scale · ½ sides[m][k].
+  std::array<std::array<double, 3>, 3> corner_value;
   for (int m = 0; m < 3; ++m)
-    for (int k = 0; k < 3; ++k) {
-      const Point ta = target[k], tb = target[(k + 1) % 3];
-      corner_value[m][k] = scale * 0.5 * cross(tb - ta, contactor[m] - ta);
-    }
+    for (int k = 0; k < 3; ++k) corner_value[m][k] = 0.5 * scale * contactor_sides[m][k];
   for (int m = 0; m < 3; ++m) {
     const int next = (m + 1) % 3;
-    const auto [start, end] = detail::edge_potential_integrals(corner_value[m], corner_value[next]);
-    if (start == 0.0 && end == 0.0) continue;
     const Point edge = contactor[next] - contactor[m];
+    const Point inward{-edge.y, edge.x};
+    std::array<double, 3> inward_slope;
+    for (int k = 0; k < 3; ++k) inward_slope[k] = cross(target[(k + 1) % 3] - target[k], inward);
+    const auto [start, end] =
+        detail::contactor_edge(corner_value[m], corner_value[next], inward_slope, contactor[m], contactor[next], boundaries);
+    if (start == 0.0 && end == 0.0) continue;
     const Point normal_length{edge.y, -edge.x};
     terms.contactor_gradient[m] += start * normal_length;
     terms.contactor_gradient[next] += end * normal_length;
   }
+  // T's edge k inside C bounds C ∩ S_k; the line from G to t_i bounds S_i (outwards from G) and
+  // S_{i−1} (inwards). C's edge functions are linear, so at G they are the mean of the corners'.
+  std::array<double, 3> centroid_side;
+  for (int e = 0; e < 3; ++e) centroid_side[e] = (target_sides[0][e] + target_sides[1][e] + target_sides[2][e]) / 3.0;
+  for (int k = 0; k < 3; ++k) {
+    const int next = (k + 1) % 3;
+    double low, high;
+    if (detail::strictly_inside(target_sides[k], target_sides[next], low, high)) {
+      const Point edge = target[next] - target[k];
+      boundaries.add(target[k] + low * edge, target[k] + high * edge, k);
+    }
+    if (detail::strictly_inside(centroid_side, target_sides[k], low, high)) {
+      const Point ray = target[k] - centroid;
+      const Point p = centroid + low * ray, q = centroid + high * ray;
+      boundaries.add(p, q, k);
+      boundaries.add(q, p, (k + 2) % 3);
+    }
+  }
+  // Green's theorem about a point O_k of each region, its first boundary point:
+  // A_k = ½ Σ p × q and M_k = Σ (p × q)(p + q)/6, with p, q relative to O_k.
+  std::array<Point, 3> origin{};
+  std::array<bool, 3> has_origin{};
+  std::array<AreaMoment, 3> regions{};  // C ∩ S_k, about O_k
+  for (int s = 0; s < boundaries.count; ++s) {
+    const detail::BoundarySegment& segment = boundaries.segment[s];
+    const int k = segment.region;
+    if (!has_origin[k]) origin[k] = segment.p, has_origin[k] = true;
+    const Point p = segment.p - origin[k], q = segment.q - origin[k];
+    const double twice = cross(p, q);
+    regions[k].area += 0.5 * twice;
+    regions[k].moment += (twice / 6.0) * (p + q);
+  }
+
+  for (int k = 0; k < 3; ++k) {
+    if (!has_origin[k]) continue;
+    const int next = (k + 1) % 3;
+    const AreaMoment& region = regions[k];
+    detail::add_sub_triangle_terms(terms, k, region, target[k] - origin[k], target[next] - origin[k], scale);
+    terms.overlap_moment += region.area * origin[k];  // back to the caller's frame
+  }
+  detail::add_area_change_terms(terms, target);
   return terms;
 }
 
 /// True when two triangles (counter-clockwise) are separated by one of their six edge lines
 /// (separating-axis theorem for convex polygons); touching counts as separated.
 inline bool triangles_separated(const TriangleCorners& a, const TriangleCorners& b) {
-  auto separated_by_edges_of = [](const TriangleCorners& owner, const TriangleCorners& other) {
-    for (int k = 0; k < 3; ++k) {
-      const Point origin = owner[k], edge = owner[(k + 1) % 3] - owner[k];
-      if (cross(edge, other[0] - origin) <= 0.0 && cross(edge, other[1] - origin) <= 0.0 &&
-          cross(edge, other[2] - origin) <= 0.0)
-        return true;
-    }
-    return false;
-  };
-  return separated_by_edges_of(a, b) || separated_by_edges_of(b, a);
+  return separated_by_an_edge(edge_sides(b, a)) || separated_by_an_edge(edge_sides(a, b));
 }
 
 /// Potential contact between triangles A and B: nodal forces −∂W/∂x [N/m], the energy W [J/m],
@@ -205,23 +293,17 @@ struct PairContact {
   bool active = false;             ///< the triangles overlap
 };
 
-/// Munjiza's potential contact force both ways (A in B's potential, then B in A's), with penalty
-/// p [Pa]. Coordinates are taken relative to A's first corner so that round-off scales with the
-/// triangles' size, not with their distance from the origin.
-inline PairContact potential_contact(const TriangleCorners& a_absolute, const TriangleCorners& b_absolute,
-                                     double penalty) {
+/// A triangle's corners relative to `origin`.
+inline TriangleCorners shifted(const TriangleCorners& corners, Point origin) {
+  return {corners[0] - origin, corners[1] - origin, corners[2] - origin};
+}
+
+/// The pair's contact from its two directions, A in B's potential and B in A's, with penalty p
+/// [Pa], the immersion terms taken in a frame shifted by −origin: W = p (W_AB + W_BA), forces
+/// −p ∂W/∂x, and the overlap (inactive when neither direction finds one).
+inline PairContact combine_directions(const ImmersionTerms& a_in_b, const ImmersionTerms& b_in_a, double penalty,
+                                      Point origin) {
   PairContact result;
-  const Point origin = a_absolute[0];
-  TriangleCorners a, b;
-  for (int i = 0; i < 3; ++i) {
-    a[i] = a_absolute[i] - origin;
-    b[i] = b_absolute[i] - origin;
-  }
-  if (!(twice_signed_area(a) > 0.0) || !(twice_signed_area(b) > 0.0) || triangles_separated(a, b)) return result;
-  const SmallPolygon overlap = triangle_overlap(a, b);
-  if (overlap.count < 3) return result;
-  const ImmersionTerms a_in_b = immerse(a, b, overlap);
-  const ImmersionTerms b_in_a = immerse(b, a, overlap);
   if (!(a_in_b.overlap_area > 0.0) && !(b_in_a.overlap_area > 0.0)) return result;
   result.active = true;
   for (int i = 0; i < 3; ++i) {
@@ -234,6 +316,22 @@ inline PairContact potential_contact(const TriangleCorners& a_absolute, const Tr
   result.overlap_area = region.overlap_area;
   result.overlap_centroid = (1.0 / region.overlap_area) * region.overlap_moment + origin;
   return result;
+}
+
+/// Munjiza's potential contact force both ways (A in B's potential, then B in A's), with penalty
+/// p [Pa]. Coordinates are taken relative to A's first corner so that round-off scales with the
+/// triangles' size, not with their distance from the origin.
+inline PairContact potential_contact(const TriangleCorners& a_absolute, const TriangleCorners& b_absolute,
+                                     double penalty) {
+  const Point origin = a_absolute[0];
+  const TriangleCorners a = shifted(a_absolute, origin), b = shifted(b_absolute, origin);
+  if (!(twice_signed_area(a) > 0.0) || !(twice_signed_area(b) > 0.0)) return {};
+  // The 18 side values serve the separating-axis test and both directions' integrals.
+  const EdgeSides a_against_b = edge_sides(a, b), b_against_a = edge_sides(b, a);
+  if (separated_by_an_edge(a_against_b) || separated_by_an_edge(b_against_a)) return {};
+  const ImmersionTerms a_in_b = immerse(a, b, a_against_b, b_against_a);
+  const ImmersionTerms b_in_a = immerse(b, a, b_against_a, a_against_b);
+  return combine_directions(a_in_b, b_in_a, penalty, origin);
 }
 
 }  // namespace brisance::contact

@@ -52,6 +52,13 @@ void Solver::build_nodes_and_triangles() {
     const double third = setup_.rock.density * references_[t].area / 3.0;
     for (int k = 0; k < 3; ++k) nodes_.mass[n[k]] += third;
   }
+  const std::size_t triangle_count = triangles_.size();
+  reference_components_.resize(5 * triangle_count);
+  for (std::size_t t = 0; t < triangle_count; ++t) {
+    const TriangleReference& r = references_[t];
+    const double components[5] = {r.inverse00, r.inverse01, r.inverse10, r.inverse11, r.area};
+    for (std::size_t c = 0; c < 5; ++c) reference_components_[c * triangle_count + t] = components[c];
+  }
   owned_nodes_ = true;
   for (std::size_t t = 0; t < triangles_.size() && owned_nodes_; ++t)
     for (int k = 0; k < 3; ++k) owned_nodes_ = owned_nodes_ && triangles_[t][k] == static_cast<std::int32_t>(3 * t + k);
@@ -66,8 +73,8 @@ void Solver::build_nodes_and_triangles() {
 void Solver::build_joints() {
   const std::size_t node_count = nodes_.size();
   const std::size_t triangle_slots = 3 * triangles_.size();
-  // Gather table over all force slots: 3 per triangle, then 4 per joint, corner-major (corner k =
-  // a1, a2, b1, b2 of joint j at slot 3T + kJ + j).
+  // Gather table over all force slots: 3 per triangle, then 4 per joint, corner-major (corner k of
+  // triangle t at slot kT + t; corner k = a1, a2, b1, b2 of joint j at slot 3T + kJ + j).
   // The table is padded to the largest count (ELLPACK) and stored slot-major, gather_slots_[s·N + i],
   // so that the node loop vectorises; padding points at a last slot that stays zero.
   const std::size_t slot_total = triangle_slots + 4 * joints_.size();
@@ -83,7 +90,7 @@ void Solver::build_joints() {
     gather_slots_[fill[node]++ * node_count + node] = static_cast<std::int32_t>(slot);
   };
   for (std::size_t t = 0; t < triangles_.size(); ++t)
-    for (int k = 0; k < 3; ++k) add_slot(triangles_[t][k], 3 * t + k);
+    for (std::size_t k = 0; k < 3; ++k) add_slot(triangles_[t][k], k * triangles_.size() + t);
   for (std::size_t j = 0; j < joints_.size(); ++j)
     for (std::size_t k = 0; k < 4; ++k) add_slot(joints_.nodes[j][k], triangle_slots + k * joints_.size() + j);
   slot_fx_.assign(slot_total + 1, 0.0);

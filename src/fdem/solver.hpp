@@ -179,6 +179,9 @@ private:
   NodeArrays nodes_;
   std::vector<std::array<std::int32_t, 3>> triangles_;
   std::vector<TriangleReference> references_;
+  /// The references again, component-major (inverse00 of every triangle, then inverse01, …, area),
+  /// so that the triangle loop loads each component contiguously.
+  std::vector<double> reference_components_;
   double lambda_ = 0.0, mu_ = 0.0;
 
   void build_contact();
@@ -199,7 +202,8 @@ private:
   std::int32_t fragment_label(std::int32_t triangle);
   std::vector<double> viscosity_;                    ///< η per triangle when damped [Pa s]
 
-  // Force slots, 3 per triangle then 4 per joint (corner-major), and the node → slot gather table.
+  // Force slots, 3 per triangle then 4 per joint, both corner-major (corner k of triangle t at
+  // kT + t, of joint j at 3T + kJ + j), and the node → slot gather table.
   std::vector<double> slot_fx_, slot_fy_;
   bool uniform_joint_strength_ = false;   ///< every joint has the same strength (no variation)
   std::vector<std::uint8_t> joint_slow_;  ///< per joint: needs the full cohesive law this step (scratch)

@@ -17,44 +17,91 @@
 
 namespace brisance::fdem {
 
+namespace {
+
+/// The arrays of the triangle pass.
+struct TriangleArrays {
+  const double* x;
+  const double* y;
+  const double* vx;
+  const double* vy;
+  const std::array<std::int32_t, 3>* triangles;
+  const double* references;  ///< component c of triangle t at cT + t (TriangleReference's order)
+  const double* viscosity;
+  double* slot_fx;           ///< corner k of triangle t at kT + t
+  double* slot_fy;
+  std::size_t count;         ///< T
+};
+
+/// Internal (and viscous, when `damped`) forces of triangles [begin, end) into their own slots;
+/// adds their strain energy to `strain` and the viscous power to `power`. With `owned`, triangle t
+/// has nodes 3t, 3t+1, 3t+2 (intrinsic FDEM), read contiguously. Everything else is stored
+/// component- or corner-major, so that the loop vectorises with plain loads and stores.
+template <bool damped, bool owned>
+void triangle_pass(const TriangleArrays& a, double lambda, double mu, std::int64_t begin, std::int64_t end,
+                   double& strain, double& power) {
+  // Every array in a local, so that the stores cannot alias the struct (see joint_fast_pass).
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  const double* __restrict vx = a.vx;
+  const double* __restrict vy = a.vy;
+  const auto* __restrict triangles = a.triangles;
+  const double* __restrict inverse00 = a.references;
+  const double* __restrict inverse01 = a.references + a.count;
+  const double* __restrict inverse10 = a.references + 2 * a.count;
+  const double* __restrict inverse11 = a.references + 3 * a.count;
+  const double* __restrict area = a.references + 4 * a.count;
+  const double* __restrict viscosity = a.viscosity;
+  double* __restrict fx0 = a.slot_fx;
+  double* __restrict fx1 = a.slot_fx + a.count;
+  double* __restrict fx2 = a.slot_fx + 2 * a.count;
+  double* __restrict fy0 = a.slot_fy;
+  double* __restrict fy1 = a.slot_fy + a.count;
+  double* __restrict fy2 = a.slot_fy + 2 * a.count;
+  double strain_sum = 0.0, power_sum = 0.0;
+#pragma omp simd reduction(+ : strain_sum, power_sum)
+  for (std::int64_t t = begin; t < end; ++t) {
+    const std::int64_t n0 = owned ? 3 * t : triangles[t][0], n1 = owned ? 3 * t + 1 : triangles[t][1],
+                       n2 = owned ? 3 * t + 2 : triangles[t][2];
+    const TriangleReference r{inverse00[t], inverse01[t], inverse10[t], inverse11[t], area[t]};
+    const CornerVectors position{x[n0], y[n0], x[n1], y[n1], x[n2], y[n2]};
+    TriangleForces f;
+    if constexpr (damped) {
+      const CornerVectors velocity{vx[n0], vy[n0], vx[n1], vy[n1], vx[n2], vy[n2]};
+      f = damped_triangle_forces(position, velocity, r, lambda, mu, viscosity[t]);
+    } else {
+      f = triangle_forces(position, r, lambda, mu);
+    }
+    strain_sum += f.energy;
+    power_sum += f.viscous_power;
+    fx0[t] = f.fx0, fx1[t] = f.fx1, fx2[t] = f.fx2;
+    fy0[t] = f.fy0, fy1[t] = f.fy1, fy2[t] = f.fy2;
+  }
+  strain += strain_sum;
+  power += power_sum;
+}
+
+}  // namespace
+
 template <bool damped, bool owned>
 double Solver::triangle_loop(bool energy_step, double& damping_power) {
-  const double* __restrict x = nodes_.x.data();
-  const double* __restrict y = nodes_.y.data();
-  const double* __restrict vx = nodes_.vx.data();
-  const double* __restrict vy = nodes_.vy.data();
-  double* __restrict slot_fx = slot_fx_.data();
-  double* __restrict slot_fy = slot_fy_.data();
-  const auto* __restrict triangles = triangles_.data();
-  const auto* __restrict references = references_.data();
-  const double* __restrict viscosity = viscosity_.data();
+  const TriangleArrays arrays{nodes_.x.data(),    nodes_.y.data(),   nodes_.vx.data(),
+                              nodes_.vy.data(),   triangles_.data(), reference_components_.data(),
+                              viscosity_.data(),  slot_fx_.data(),   slot_fy_.data(),
+                              triangles_.size()};
   const auto triangle_count = static_cast<std::int64_t>(triangles_.size());
   const double lambda = lambda_, mu = mu_;
   double strain = 0.0, power = 0.0;
-  // Internal forces: each triangle writes only its own three slots.
-#pragma omp parallel for simd schedule(simd : static) reduction(+ : strain, power) if (simd : owned)
-  for (std::int64_t t = 0; t < triangle_count; ++t) {
-    // Owned nodes (intrinsic FDEM: triangle t has nodes 3t, 3t+1, 3t+2) are read contiguously.
-    const std::array<std::int32_t, 3> n =
-        owned ? std::array<std::int32_t, 3>{static_cast<std::int32_t>(3 * t), static_cast<std::int32_t>(3 * t + 1),
-                                            static_cast<std::int32_t>(3 * t + 2)}
-              : triangles[t];
-    double energy;
-    if constexpr (damped) {
-      const double px[3] = {x[n[0]], x[n[1]], x[n[2]]}, py[3] = {y[n[0]], y[n[1]], y[n[2]]};
-      const double pvx[3] = {vx[n[0]], vx[n[1]], vx[n[2]]}, pvy[3] = {vy[n[0]], vy[n[1]], vy[n[2]]};
-      double viscous_power;
-      energy = damped_triangle_forces(px, py, pvx, pvy, references[t], lambda, mu, viscosity[t], slot_fx + 3 * t,
-                                      slot_fy + 3 * t, viscous_power);
-      power += viscous_power;
-    } else {
-      energy = triangle_forces(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references[t], lambda, mu,
-                               slot_fx + 3 * t, slot_fy + 3 * t);
-    }
-    if (energy_step) strain += energy;
+  // One contiguous range per thread; each triangle writes only its own three slots.
+#pragma omp parallel reduction(+ : strain, power)
+  {
+    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    triangle_pass<damped, owned>(arrays, lambda, mu, triangle_count * thread / threads,
+                                 triangle_count * (thread + 1) / threads, strain, power);
   }
   damping_power = power;
-  return strain;
+  // The energy costs nothing extra to sum; it is reported only on energy steps.
+  return energy_step ? strain : 0.0;
 }
 
 namespace {
@@ -80,19 +127,27 @@ struct JointArrays {
 template <bool uniform>
 double joint_fast_pass(const JointArrays& a, const fracture::CohesiveConstants& constants, std::int64_t begin,
                        std::int64_t end) {
+  // Every array in a local: members read through `a` would be reloaded after each store (the
+  // stores might alias `a` itself), which keeps the loop from vectorising.
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
+  const auto* __restrict nodes = a.nodes;
+  const double* __restrict inverse_length = a.inverse_length;
+  const fracture::JointStrength* __restrict strength = a.strength;
+  const std::uint8_t* __restrict damaged = a.damaged;
+  const std::uint8_t* __restrict broken = a.broken;
   double* __restrict slot_fx = a.slot_fx;
   double* __restrict slot_fy = a.slot_fy;
   std::uint8_t* __restrict slow = a.slow;
-  const fracture::JointStrength first = a.strength[0];
+  const std::size_t stride = a.stride;
+  const fracture::JointStrength first = strength[0];
   double stored = 0.0;
 #pragma omp simd reduction(+ : stored)
   for (std::int64_t j = begin; j < end; ++j) {
     double energy;
-    const bool elastic = fracture::elastic_joint_forces(x, y, a.nodes[j], a.inverse_length[j], uniform ? first : a.strength[j],
-                                                        constants, slot_fx + j, slot_fy + j, a.stride, energy);
-    const bool fast = elastic & !(a.damaged[j] | a.broken[j]);
+    const bool elastic = fracture::elastic_joint_forces(x, y, nodes[j], inverse_length[j], uniform ? first : strength[j],
+                                                        constants, slot_fx + j, slot_fy + j, stride, energy);
+    const bool fast = elastic & !(damaged[j] | broken[j]);
     slow[j] = !fast;
     stored += fast ? energy : 0.0;
   }
@@ -190,15 +245,17 @@ namespace {
 
 /// Gathers each node's forces from its slots (`width` per node, slot-major), adds contact forces,
 /// and advances velocity and position by central differences; true if a speed ran away.
+/// Nodes [begin, end) of integrate_nodes_kernel; the parallel region calls it once per thread, so
+/// that the pointers keep their __restrict (an outlined OpenMP body loses it, and the gathers from
+/// the slots then might alias the contact stores, which keeps the loop from vectorising).
 template <int width, bool with_contact>
-bool integrate_nodes_kernel(std::int64_t node_count, double dt, const std::int32_t* __restrict slots,
-                            const double* __restrict slot_fx, const double* __restrict slot_fy,
-                            double* __restrict contact_fx, double* __restrict contact_fy,
-                            const double* __restrict inverse_mass, double* __restrict x, double* __restrict y,
-                            double* __restrict vx, double* __restrict vy, double speed_limit_squared) {
+int integrate_node_range(std::int64_t begin, std::int64_t end, std::int64_t node_count, double dt,
+                         const std::int32_t* __restrict slots, const double* __restrict slot_fx,
+                         const double* __restrict slot_fy, double* __restrict contact_fx, double* __restrict contact_fy,
+                         const double* __restrict inverse_mass, double* __restrict x, double* __restrict y,
+                         double* __restrict vx, double* __restrict vy, double speed_limit_squared) {
   int runaway = 0;
-#pragma omp parallel for schedule(static) reduction(| : runaway)
-  for (std::int64_t i = 0; i < node_count; ++i) {
+  for (std::int64_t i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0;
     for (int s = 0; s < width; ++s) {
       const std::int32_t slot = slots[s * node_count + i];
@@ -219,6 +276,21 @@ bool integrate_nodes_kernel(std::int64_t node_count, double dt, const std::int32
     y[i] += dt * new_vy;
     // NaN fails the comparison too, so this flags non-finite and runaway values alike.
     runaway |= !(new_vx * new_vx + new_vy * new_vy < speed_limit_squared);
+  }
+  return runaway;
+}
+
+template <int width, bool with_contact>
+bool integrate_nodes_kernel(std::int64_t node_count, double dt, const std::int32_t* slots, const double* slot_fx,
+                            const double* slot_fy, double* contact_fx, double* contact_fy, const double* inverse_mass,
+                            double* x, double* y, double* vx, double* vy, double speed_limit_squared) {
+  int runaway = 0;
+#pragma omp parallel reduction(| : runaway)
+  {
+    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    runaway |= integrate_node_range<width, with_contact>(node_count * thread / threads, node_count * (thread + 1) / threads,
+                                                         node_count, dt, slots, slot_fx, slot_fy, contact_fx, contact_fy,
+                                                         inverse_mass, x, y, vx, vy, speed_limit_squared);
   }
   return runaway != 0;
 }

@@ -22,7 +22,7 @@ struct DeformationGradient {
   double f00, f01, f10, f11;
 };
 
-inline DeformationGradient deformation_gradient(double x0, double y0, double x1, double y1, double x2, double y2,
+[[gnu::always_inline]] inline DeformationGradient deformation_gradient(double x0, double y0, double x1, double y1, double x2, double y2,
                                                 const TriangleReference& r) {
   const double e1x = x1 - x0, e1y = y1 - y0, e2x = x2 - x0, e2y = y2 - y0;
   return {e1x * r.inverse00 + e2x * r.inverse10, e1x * r.inverse01 + e2x * r.inverse11,
@@ -35,7 +35,7 @@ struct PiolaStress {
   double energy_density;  ///< W = λ/2 tr(E)² + μ E:E [J/m^3]
 };
 
-inline PiolaStress st_venant_kirchhoff(const DeformationGradient& f, double lambda, double mu) {
+[[gnu::always_inline]] inline PiolaStress st_venant_kirchhoff(const DeformationGradient& f, double lambda, double mu) {
   const double e00 = 0.5 * (f.f00 * f.f00 + f.f10 * f.f10 - 1.0);
   const double e11 = 0.5 * (f.f01 * f.f01 + f.f11 * f.f11 - 1.0);
   const double e01 = 0.5 * (f.f00 * f.f01 + f.f10 * f.f11);
@@ -49,55 +49,69 @@ struct FirstPiola {
   double p00, p01, p10, p11;
 };
 
-inline FirstPiola first_piola(const DeformationGradient& f, const PiolaStress& s) {
+[[gnu::always_inline]] inline FirstPiola first_piola(const DeformationGradient& f, const PiolaStress& s) {
   return {f.f00 * s.s00 + f.f01 * s.s01, f.f00 * s.s01 + f.f01 * s.s11, f.f10 * s.s00 + f.f11 * s.s01,
           f.f10 * s.s01 + f.f11 * s.s11};
 }
 
-/// Nodal forces f_a = −A₀ P ∇N_a of a triangle with stress P [N per m thickness].
-inline void piola_forces(const FirstPiola& p, const TriangleReference& r, double* fx, double* fy) {
+/// The three nodes' positions [m] (or velocities [m/s]) of a triangle.
+struct CornerVectors {
+  double x0, y0, x1, y1, x2, y2;
+};
+
+/// What a triangle gives its nodes: internal forces [N per m thickness], its strain energy [J/m]
+/// and the power of its viscous forces [W/m] (zero without damping). Returned by value, not
+/// written through pointers, so that a vectorised loop over triangles keeps them in registers.
+struct TriangleForces {
+  double fx0, fy0, fx1, fy1, fx2, fy2;
+  double energy;
+  double viscous_power;
+};
+
+/// Nodal forces f_a = −A₀ P ∇N_a of a triangle with stress P [N per m thickness], with the given
+/// energy and viscous power.
+[[gnu::always_inline]] inline TriangleForces piola_forces(const FirstPiola& p, const TriangleReference& r, double energy,
+                                                          double viscous_power) {
   const double a = -r.area;
-  fx[1] = a * (p.p00 * r.inverse00 + p.p01 * r.inverse01);
-  fy[1] = a * (p.p10 * r.inverse00 + p.p11 * r.inverse01);
-  fx[2] = a * (p.p00 * r.inverse10 + p.p01 * r.inverse11);
-  fy[2] = a * (p.p10 * r.inverse10 + p.p11 * r.inverse11);
-  fx[0] = -(fx[1] + fx[2]);
-  fy[0] = -(fy[1] + fy[2]);
+  const double fx1 = a * (p.p00 * r.inverse00 + p.p01 * r.inverse01);
+  const double fy1 = a * (p.p10 * r.inverse00 + p.p11 * r.inverse01);
+  const double fx2 = a * (p.p00 * r.inverse10 + p.p01 * r.inverse11);
+  const double fy2 = a * (p.p10 * r.inverse10 + p.p11 * r.inverse11);
+  return {-(fx1 + fx2), -(fy1 + fy2), fx1, fy1, fx2, fy2, energy, viscous_power};
 }
 
-/// Internal nodal forces [N per m thickness] of one triangle; returns its strain energy [J/m].
-inline double triangle_forces(double x0, double y0, double x1, double y1, double x2, double y2,
-                              const TriangleReference& r, double lambda, double mu, double* fx, double* fy) {
-  const DeformationGradient f = deformation_gradient(x0, y0, x1, y1, x2, y2, r);
+/// Internal nodal forces and strain energy of one triangle at node positions `x`.
+[[gnu::always_inline]] inline TriangleForces triangle_forces(const CornerVectors& x, const TriangleReference& r,
+                                                             double lambda, double mu) {
+  const DeformationGradient f = deformation_gradient(x.x0, x.y0, x.x1, x.y1, x.x2, x.y2, r);
   const PiolaStress s = st_venant_kirchhoff(f, lambda, mu);
-  piola_forces(first_piola(f, s), r, fx, fy);
-  return r.area * s.energy_density;
+  return piola_forces(first_piola(f, s), r, r.area * s.energy_density, 0.0);
 }
 
-/// Internal forces with element viscous damping added: a Kelvin–Voigt viscous stress on the
-/// Green strain rate, S_v = η Ė with Ė = sym(FᵀḞ) (objective under rigid spin), so P_v = F S_v.
+/// Internal forces with element viscous damping added, at node positions `x` and velocities `v`:
+/// a Kelvin–Voigt viscous stress on the Green strain rate, S_v = η Ė with Ė = sym(FᵀḞ) (objective
+/// under rigid spin), so P_v = F S_v.
 /// At small strain this is Munjiza's (2004, section 4.6) viscous Cauchy stress η sym(Ḟ F⁻¹); unlike
 /// that form it carries no 1/det F, so a triangle crushed towards zero area does not stiffen its
 /// damping without bound and break the explicit step's stability (it did, in failing UCS samples,
-/// pumping kinetic energy into crushed corners). Returns the strain energy; `viscous_power` gets
-/// the power of the viscous forces on the nodes, −A₀ P_v : Ḟ = −A₀ η Ė : Ė (≤ 0) [W/m].
-inline double damped_triangle_forces(const double* x, const double* y, const double* vx, const double* vy,
-                                     const TriangleReference& r, double lambda, double mu, double viscosity,
-                                     double* fx, double* fy, double& viscous_power) {
-  const DeformationGradient f = deformation_gradient(x[0], y[0], x[1], y[1], x[2], y[2], r);
-  const DeformationGradient rate = deformation_gradient(vx[0], vy[0], vx[1], vy[1], vx[2], vy[2], r);
+/// pumping kinetic energy into crushed corners). The energy is the elastic strain energy; the
+/// viscous power is that of the viscous forces on the nodes, −A₀ P_v : Ḟ = −A₀ η Ė : Ė (≤ 0) [W/m].
+[[gnu::always_inline]] inline TriangleForces damped_triangle_forces(const CornerVectors& x, const CornerVectors& v,
+                                                                    const TriangleReference& r, double lambda, double mu,
+                                                                    double viscosity) {
+  const DeformationGradient f = deformation_gradient(x.x0, x.y0, x.x1, x.y1, x.x2, x.y2, r);
+  const DeformationGradient rate = deformation_gradient(v.x0, v.y0, v.x1, v.y1, v.x2, v.y2, r);
   PiolaStress s = st_venant_kirchhoff(f, lambda, mu);
   // Ė = ½ (ḞᵀF + FᵀḞ).
   const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
   const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
   const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
-  viscous_power = -r.area * viscosity * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
+  const double viscous_power = -r.area * viscosity * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
   const double energy = r.area * s.energy_density;
   s.s00 += viscosity * rate00;
   s.s11 += viscosity * rate11;
   s.s01 += viscosity * rate01;
-  piola_forces(first_piola(f, s), r, fx, fy);
-  return energy;
+  return piola_forces(first_piola(f, s), r, energy, viscous_power);
 }
 
 /// In-plane Cauchy stress [Pa], tension positive.

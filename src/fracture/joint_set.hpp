@@ -141,14 +141,15 @@ struct JointFrame {
   for (int end = 0; end < 2; ++end) {
     const std::int32_t a = n[end], b = n[2 + end];
     const double dx = x[b] - x[a], dy = y[b] - y[a];
-    const double normal = normal_stiffness * (dx * nx + dy * ny), shear = shear_stiffness * (dx * tx + dy * ty);
+    const double opening = dx * nx + dy * ny, slip = dx * tx + dy * ty;
+    const double normal = normal_stiffness * opening, shear = shear_stiffness * slip;
     elastic &= below_peaks(normal, shear, strength);
     const double fxe = weight * (normal * nx + shear * tx), fye = weight * (normal * ny + shear * ty);
     fx[end * stride] = fxe;
     fy[end * stride] = fye;
     fx[(2 + end) * stride] = -fxe;
     fy[(2 + end) * stride] = -fye;
-    energy += normal * normal / normal_stiffness + shear * shear / shear_stiffness;
+    energy += normal * opening + shear * slip;  // σ²/k + τ²/k, without the divisions
   }
   // ½ σ²/k per point, times the point's weight.
   stored_energy = 0.5 * weight * energy;

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Narrow phase: Munjiza's potential contact force between two triangles is zero when apart,
 // repulsive, equal and opposite, torque-free, grows with overlap, matches the closed form of a
-// shallow flat penetration, and is exactly minus the gradient of the contact energy.
+// shallow flat penetration, is exactly minus the gradient of the contact energy, and agrees with
+// an independent evaluation that clips the overlap polygon (polygon_contact_reference.hpp).
 #include "contact/potential_contact.hpp"
+
+#include "polygon_contact_reference.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace brisance::contact {
@@ -98,9 +102,12 @@ TEST(PotentialContact, RepulsiveEqualOppositeAndGrowingWithOverlap) {
     EXPECT_GT(contact.energy, previous_energy);
     previous_force = force.y;
     previous_energy = contact.energy;
+    // Balanced to round-off: the kernel finds each corner of the overlap twice (along C's edge
+    // and along T's line), so its regions close to ~1e-16 of the triangle size; at d = 1e-4 H
+    // the sum is ~1e-13 of the largest force.
     const Balance sums = balance(a, b, contact);
-    EXPECT_LT(std::hypot(sums.force.x, sums.force.y), 1e-13 * sums.largest);
-    EXPECT_LT(std::abs(sums.torque), 1e-13 * sums.largest);
+    EXPECT_LT(std::hypot(sums.force.x, sums.force.y), 1e-12 * sums.largest);
+    EXPECT_LT(std::abs(sums.torque), 1e-12 * sums.largest);
   }
 }
 
@@ -150,6 +157,57 @@ TEST(PotentialContact, ForcesAreMinusTheEnergyGradient) {
       }
   }
   EXPECT_EQ(tested, 300);
+}
+
+/// Expects the kernel and the polygon-clipping reference to agree on one pair within `relative`
+/// of the pair's own energy and largest force, and of the triangles' size for the centroid.
+void expect_same_as_polygon_clipping(const TriangleCorners& a, const TriangleCorners& b, double penalty, double size,
+                                     double relative) {
+  const PairContact kernel = potential_contact(a, b, penalty);
+  const PairContact polygon = reference::polygon_potential_contact(a, b, penalty);
+  ASSERT_EQ(kernel.active, polygon.active);
+  if (!kernel.active) return;
+  const double force_scale = balance(a, b, polygon).largest;
+  EXPECT_NEAR(kernel.energy, polygon.energy, relative * polygon.energy);
+  EXPECT_NEAR(kernel.overlap_area, polygon.overlap_area, relative * polygon.overlap_area);
+  EXPECT_NEAR(kernel.overlap_centroid.x, polygon.overlap_centroid.x, relative * size);
+  EXPECT_NEAR(kernel.overlap_centroid.y, polygon.overlap_centroid.y, relative * size);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(kernel.force_a[k].x, polygon.force_a[k].x, relative * force_scale);
+    EXPECT_NEAR(kernel.force_a[k].y, polygon.force_a[k].y, relative * force_scale);
+    EXPECT_NEAR(kernel.force_b[k].x, polygon.force_b[k].x, relative * force_scale);
+    EXPECT_NEAR(kernel.force_b[k].y, polygon.force_b[k].y, relative * force_scale);
+  }
+}
+
+TEST(PotentialContact, MatchesPolygonClippingOnRandomOverlaps) {
+  std::mt19937 random(41);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const TriangleCorners a = random_corners(random, 0.0, 0.0, 1.0), b = random_corners(random, 0.9, 0.2, 1.0);
+    expect_same_as_polygon_clipping(a, b, 1e9, 1.0, 1e-9);
+    if (HasFailure()) FAIL() << "trial " << trial;
+  }
+}
+
+TEST(PotentialContact, MatchesPolygonClippingOnCrackFaces) {
+  // The faces of broken joints: a triangle and its neighbour across an edge, pressed together by
+  // a sliver and sheared along the edge, from 1e-9 to 1e-2 of the edge length, far from the origin.
+  std::mt19937 random(43);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Point shift{812.25, -37.5};
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double depth = std::pow(10.0, -9.0 + 7.0 * 0.5 * (1.0 + unit(random)));
+    const Point apex_a{0.5 + 0.3 * unit(random), 0.8 + 0.2 * unit(random)};
+    const Point apex_b{0.5 + 0.3 * unit(random), -0.8 + 0.2 * unit(random)};
+    const double slip = 0.2 * unit(random), tilt = depth * unit(random);
+    const TriangleCorners a{Point{0.0, 0.0} + shift, Point{1.0, 0.0} + shift, apex_a + shift};
+    const TriangleCorners b{Point{slip, depth + tilt} + shift, apex_b + shift, Point{1.0 + slip, depth - tilt} + shift};
+    // A sliver of relative thickness d/L carries round-off of order ε L/d in either evaluation
+    // (against quadruple precision both stay within 0.4 ε L/d on these pairs' energies).
+    const double round_off = 10.0 * std::numeric_limits<double>::epsilon() / depth;
+    expect_same_as_polygon_clipping(a, b, 78.2e9, 1.0, 1e-10 + round_off);
+    if (HasFailure()) FAIL() << "trial " << trial << " depth " << depth;
+  }
 }
 
 TEST(PotentialContact, SymmetricInTheOrderOfThePair) {

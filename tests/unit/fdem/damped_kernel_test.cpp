@@ -25,12 +25,12 @@ struct Viscous {
 Viscous viscous_forces(const double* x, const double* y, const double* vx, const double* vy) {
   const TriangleReference r =
       make_triangle_reference(reference_x[0], reference_y[0], reference_x[1], reference_y[1], reference_x[2], reference_y[2]);
-  Viscous out{};
-  double elastic_x[3], elastic_y[3];
-  damped_triangle_forces(x, y, vx, vy, r, lambda, mu, viscosity, out.fx, out.fy, out.power);
-  triangle_forces(x[0], y[0], x[1], y[1], x[2], y[2], r, lambda, mu, elastic_x, elastic_y);
-  for (int k = 0; k < 3; ++k) out.fx[k] -= elastic_x[k], out.fy[k] -= elastic_y[k];
-  return out;
+  const CornerVectors position{x[0], y[0], x[1], y[1], x[2], y[2]}, velocity{vx[0], vy[0], vx[1], vy[1], vx[2], vy[2]};
+  const TriangleForces damped = damped_triangle_forces(position, velocity, r, lambda, mu, viscosity);
+  const TriangleForces elastic = triangle_forces(position, r, lambda, mu);
+  return {{damped.fx0 - elastic.fx0, damped.fx1 - elastic.fx1, damped.fx2 - elastic.fx2},
+          {damped.fy0 - elastic.fy0, damped.fy1 - elastic.fy1, damped.fy2 - elastic.fy2},
+          damped.viscous_power};
 }
 
 double largest(const Viscous& v) {
