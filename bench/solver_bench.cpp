@@ -98,23 +98,24 @@ std::int64_t break_disc(fdem::Solver& solver) {
   return steps;
 }
 
-fdem::Solver& fragmented_disc() {
-  static std::unique_ptr<fdem::Solver> solver = [] {
-    auto s = blast_disc();
-    break_disc(*s);
-    return s;
-  }();
-  return *solver;
-}
-
+/// Steps of the fragmented disc, from the same state in every repetition: the disc is blasted
+/// again (untimed) until 2,700 joints have broken, then 200 steps are timed. Timing a state that
+/// keeps fragmenting while the benchmark runs would make the figure depend on how long it ran.
 void BlastDisc9kFragmented(benchmark::State& state) {
-  fdem::Solver& solver = fragmented_disc();
-  run_steps(state, solver);
-  state.counters["broken_joints"] = static_cast<double>(solver.joints().breaks.size());
-  state.counters["contact_pairs"] = static_cast<double>(solver.contact_search()->pair_list().pairs.size());
-  state.counters["overlapping_pairs"] = static_cast<double>(solver.contact_energies().active_pairs);
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const std::unique_ptr<fdem::Solver> solver = blast_disc();
+  break_disc(*solver);
+  const double broken_before = static_cast<double>(solver->joints().breaks.size());
+  for (auto _ : state) solver->step();
+  const double triangles = static_cast<double>(solver->triangles().size());
+  state.counters["triangles"] = triangles;
+  state.counters["triangle_steps_per_second"] =
+      benchmark::Counter(triangles * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["broken_joints"] = broken_before;
+  state.counters["contact_pairs"] = static_cast<double>(solver->contact_search()->pair_list().pairs.size());
+  state.counters["overlapping_pairs"] = static_cast<double>(solver->contact_energies().active_pairs);
 }
-BENCHMARK(BlastDisc9kFragmented)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BlastDisc9kFragmented)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(200);
 
 /// The whole blast of the disc, from intact rock until 2,700 joints have broken: the average
 /// throughput of a run, as a user sees it.

@@ -72,32 +72,30 @@ inline bool separated_by_an_edge(const EdgeSides& sides) {
 
 namespace detail {
 
-/// A straight piece p → q of the boundary of the region C ∩ S_k, k = `region`, oriented with the
-/// region on its left.
+/// A straight piece p → q of the boundary of a region, oriented with the region on its left.
 struct BoundarySegment {
   Point p, q;
-  int region;
 };
 
-/// The boundary pieces of the three regions C ∩ S_k: at most four per contactor edge, one per
-/// target edge and two per line G t_i.
+/// The boundary pieces of the three regions C ∩ S_k, one list per region: at most one per
+/// contactor edge, the part of target edge k, and the parts of the two lines G t_k, G t_{k+1}.
 struct RegionBoundaries {
-  std::array<BoundarySegment, 21> segment;
-  int count = 0;
-  void add(Point p, Point q, int region) { segment[count++] = {p, q, region}; }
+  std::array<std::array<BoundarySegment, 6>, 3> segment;
+  std::array<int, 3> count{};
+  void add(Point p, Point q, int region) { segment[region][count[region]++] = {p, q}; }
 };
 
 /// The contactor edge p0 → p1 in the target's potential, with f_k(u) = 3 a_k(P(u))/A the three
 /// linear functions whose lower envelope is φ_T on the edge (clipped where any is negative,
 /// outside T; a point on T's boundary counts as inside). Returns ∫φ_T N dΓ with N = 1 − u and u
-/// the edge's linear shape functions, as ∫φ(1 − u) du and ∫φ u du: between the envelope's
-/// breakpoints φ N is quadratic in u, so Simpson's rule on each piece is exact. Each piece lies
-/// in one sub-triangle S_k, the envelope's minimiser there, and is a boundary piece of C ∩ S_k;
-/// on a line G t_i, where two tie, it goes to the one that C extends into: the smaller slope
-/// `inward_slope[k]` of f_k along the edge's inward normal.
-inline std::array<double, 2> contactor_edge(const std::array<double, 3>& start_value, const std::array<double, 3>& end_value,
-                                            const std::array<double, 3>& inward_slope, Point p0, Point p1,
-                                            RegionBoundaries& boundaries) {
+/// the edge's linear shape functions, as ∫φ(1 − u) du and ∫φ u du. The edge splits into at most
+/// three pieces, one per line of the envelope; the piece where f_k is lowest lies in the
+/// sub-triangle S_k and bounds C ∩ S_k. An edge on a line G t_i, where two tie all along, goes to
+/// the sub-triangle that C extends into: the smaller slope `inward_slope(k)` of f_k along the
+/// edge's inward normal.
+template <typename InwardSlope>
+std::array<double, 2> contactor_edge(const std::array<double, 3>& start_value, const std::array<double, 3>& end_value,
+                                     const InwardSlope& inward_slope, Point p0, Point p1, RegionBoundaries& boundaries) {
   double low = 0.0, high = 1.0;
   for (int k = 0; k < 3; ++k) {
     const double f0 = start_value[k], f1 = end_value[k];
@@ -107,46 +105,55 @@ inline std::array<double, 2> contactor_edge(const std::array<double, 3>& start_v
   }
   if (!(low < high)) return {0.0, 0.0};
 
-  std::array<double, 5> breaks{low, 0.0, 0.0, 0.0, 0.0};
-  int count = 1;
-  for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3;
-    const double g0 = start_value[a] - start_value[b], g1 = end_value[a] - end_value[b];
-    if ((g0 > 0.0) == (g1 > 0.0)) continue;  // no crossing of the two linear functions
-    const double root = g0 / (g0 - g1);
-    if (!(root > low && root < high)) continue;
-    int slot = count++;  // insertion sort of at most three roots
-    for (; slot > 1 && breaks[slot - 1] > root; --slot) breaks[slot] = breaks[slot - 1];
-    breaks[slot] = root;
-  }
-  breaks[count++] = high;
-
   auto value = [&](int k, double u) { return start_value[k] + (end_value[k] - start_value[k]) * u; };
-  auto potential = [&](double u) { return std::min({value(0, u), value(1, u), value(2, u)}); };
+  // The line that is lowest just inside the interval from u, going forwards (direction +1) or
+  // backwards (−1): the smallest value, then the smallest slope that way, then into C.
+  auto lowest = [&](double u, double direction) {
+    int best = 0;
+    for (int k = 1; k < 3; ++k) {
+      const double v = value(k, u), w = value(best, u);
+      const double slope = direction * (end_value[k] - start_value[k]), best_slope = direction * (end_value[best] - start_value[best]);
+      if (v < w || (v == w && (slope < best_slope || (slope == best_slope && inward_slope(k) < inward_slope(best))))) best = k;
+    }
+    return best;
+  };
+  auto crossing = [&](int a, int b, double low_end, double high_end) {
+    const double g0 = start_value[a] - start_value[b], g1 = end_value[a] - end_value[b];
+    return std::clamp(g0 / (g0 - g1), low_end, high_end);
+  };
+  // The lower envelope of three lines meets each of them at most once: one piece when the same
+  // line is lowest at both ends, else two, or three when the third line dips below the crossing.
+  std::array<double, 4> breaks{low, high, high, high};
+  std::array<int, 3> line{lowest(low, 1.0), 0, 0};
+  int pieces = 1;
+  if (const int last = lowest(high, -1.0); last != line[0]) {
+    const int first = line[0], third = 3 - first - last;
+    const double meeting = crossing(first, last, low, high);
+    if (value(third, meeting) < value(first, meeting)) {
+      const double enter = crossing(first, third, low, high);
+      breaks = {low, enter, crossing(third, last, enter, high), high};
+      line = {first, third, last};
+      pieces = 3;
+    } else {
+      breaks[1] = meeting;
+      line[1] = last;
+      pieces = 2;
+    }
+  }
   const Point edge = p1 - p0;
-  // φ is linear on each piece, so its midpoint value is the mean of the ends: Simpson needs only
-  // the breakpoint values, each shared by two pieces.
+  // φ N is quadratic in u on each piece (φ = f_k there, linear): Simpson's rule is exact.
   double integral_start = 0.0, integral_end = 0.0;
-  double u0 = breaks[0], phi0 = potential(u0);
-  Point q0 = p0 + u0 * edge;
-  for (int piece = 1; piece < count; ++piece) {
-    const double u1 = breaks[piece], middle = 0.5 * (u0 + u1);
-    const double phi1 = potential(u1), phi_middle = 0.5 * (phi0 + phi1);
+  for (int piece = 0; piece < pieces; ++piece) {
+    const double u0 = breaks[piece], u1 = breaks[piece + 1];
+    if (!(u1 > u0)) continue;
+    const int region = line[piece];
+    const double phi0 = value(region, u0), phi1 = value(region, u1);
+    const double middle = 0.5 * (u0 + u1), phi_middle = 0.5 * (phi0 + phi1);
     const double weight = (u1 - u0) / 6.0;
     const double moment_u = weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
     integral_end += moment_u;
     integral_start += weight * (phi0 + 4.0 * phi_middle + phi1) - moment_u;
-    int region = 0;
-    double best = value(0, middle);
-    for (int k = 1; k < 3; ++k) {
-      const double f = value(k, middle);
-      if (f < best || (f == best && inward_slope[k] < inward_slope[region])) best = f, region = k;
-    }
-    const Point q1 = p0 + u1 * edge;
-    boundaries.add(q0, q1, region);
-    u0 = u1;
-    phi0 = phi1;
-    q0 = q1;
+    boundaries.add(p0 + u0 * edge, p0 + u1 * edge, region);
   }
   return {integral_start, integral_end};
 }
@@ -223,8 +230,8 @@ inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCo
     const int next = (m + 1) % 3;
     const Point edge = contactor[next] - contactor[m];
     const Point inward{-edge.y, edge.x};
-    std::array<double, 3> inward_slope;
-    for (int k = 0; k < 3; ++k) inward_slope[k] = cross(target[(k + 1) % 3] - target[k], inward);
+    // The slope of f_k into C, wanted only to break an exact tie on a line G t_i.
+    auto inward_slope = [&](int k) { return cross(target[(k + 1) % 3] - target[k], inward); };
     const auto [start, end] =
         detail::contactor_edge(corner_value[m], corner_value[next], inward_slope, contactor[m], contactor[next], boundaries);
     if (start == 0.0 && end == 0.0) continue;
@@ -252,25 +259,18 @@ inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCo
   }
   // Green's theorem about a point O_k of each region, its first boundary point:
   // A_k = ½ Σ p × q and M_k = Σ (p × q)(p + q)/6, with p, q relative to O_k.
-  std::array<Point, 3> origin{};
-  std::array<bool, 3> has_origin{};
-  std::array<AreaMoment, 3> regions{};  // C ∩ S_k, about O_k
-  for (int s = 0; s < boundaries.count; ++s) {
-    const detail::BoundarySegment& segment = boundaries.segment[s];
-    const int k = segment.region;
-    if (!has_origin[k]) origin[k] = segment.p, has_origin[k] = true;
-    const Point p = segment.p - origin[k], q = segment.q - origin[k];
-    const double twice = cross(p, q);
-    regions[k].area += 0.5 * twice;
-    regions[k].moment += (twice / 6.0) * (p + q);
-  }
-
   for (int k = 0; k < 3; ++k) {
-    if (!has_origin[k]) continue;
-    const int next = (k + 1) % 3;
-    const AreaMoment& region = regions[k];
-    detail::add_sub_triangle_terms(terms, k, region, target[k] - origin[k], target[next] - origin[k], scale);
-    terms.overlap_moment += region.area * origin[k];  // back to the caller's frame
+    if (boundaries.count[k] == 0) continue;
+    const Point origin = boundaries.segment[k][0].p;
+    AreaMoment region;
+    for (int s = 0; s < boundaries.count[k]; ++s) {
+      const Point p = boundaries.segment[k][s].p - origin, q = boundaries.segment[k][s].q - origin;
+      const double twice = cross(p, q);
+      region.area += 0.5 * twice;
+      region.moment += (twice / 6.0) * (p + q);
+    }
+    detail::add_sub_triangle_terms(terms, k, region, target[k] - origin, target[(k + 1) % 3] - origin, scale);
+    terms.overlap_moment += region.area * origin;  // back to the caller's frame
   }
   detail::add_area_change_terms(terms, target);
   return terms;
@@ -326,9 +326,12 @@ inline PairContact potential_contact(const TriangleCorners& a_absolute, const Tr
   const Point origin = a_absolute[0];
   const TriangleCorners a = shifted(a_absolute, origin), b = shifted(b_absolute, origin);
   if (!(twice_signed_area(a) > 0.0) || !(twice_signed_area(b) > 0.0)) return {};
-  // The 18 side values serve the separating-axis test and both directions' integrals.
-  const EdgeSides a_against_b = edge_sides(a, b), b_against_a = edge_sides(b, a);
-  if (separated_by_an_edge(a_against_b) || separated_by_an_edge(b_against_a)) return {};
+  // The 18 side values serve the separating-axis test and both directions' integrals; the
+  // second nine are not needed when the first already separate the pair.
+  const EdgeSides b_against_a = edge_sides(b, a);
+  if (separated_by_an_edge(b_against_a)) return {};
+  const EdgeSides a_against_b = edge_sides(a, b);
+  if (separated_by_an_edge(a_against_b)) return {};
   const ImmersionTerms a_in_b = immerse(a, b, a_against_b, b_against_a);
   const ImmersionTerms b_in_a = immerse(b, a, b_against_a, a_against_b);
   return combine_directions(a_in_b, b_in_a, penalty, origin);
