@@ -112,6 +112,12 @@ void BlastDisc9kFragmented(benchmark::State& state) {
   state.counters["triangle_steps_per_second"] =
       benchmark::Counter(triangles * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["broken_joints"] = broken_before;
+  // Joints past their peak but not broken take the full cohesive law every step.
+  std::int64_t softening = 0;
+  for (std::size_t j = 0; j < solver->joints().size(); ++j)
+    softening += solver->joints().damaged[j] && !solver->joints().broken[j];
+  state.counters["softening_joints"] = static_cast<double>(softening);
+  state.counters["joints"] = static_cast<double>(solver->joints().size());
   state.counters["contact_pairs"] = static_cast<double>(solver->contact_search()->pair_list().pairs.size());
   state.counters["overlapping_pairs"] = static_cast<double>(solver->contact_energies().active_pairs);
 }
