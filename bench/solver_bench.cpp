@@ -106,7 +106,9 @@ void BlastDisc9kFragmented(benchmark::State& state) {
   const std::unique_ptr<fdem::Solver> solver = blast_disc();
   break_disc(*solver);
   const double broken_before = static_cast<double>(solver->joints().breaks.size());
+  const auto searches_before = solver->contact_search()->search_count();
   for (auto _ : state) solver->step();
+  state.counters["searches"] = static_cast<double>(solver->contact_search()->search_count() - searches_before);
   const double triangles = static_cast<double>(solver->triangles().size());
   state.counters["triangles"] = triangles;
   state.counters["triangle_steps_per_second"] =
