@@ -243,11 +243,10 @@ double Solver::joint_loop(std::int64_t step, double time) {
 
 namespace {
 
-/// Gathers each node's forces from its slots (`width` per node, slot-major), adds contact forces,
-/// and advances velocity and position by central differences; true if a speed ran away.
-/// Nodes [begin, end) of integrate_nodes_kernel; the parallel region calls it once per thread, so
-/// that the pointers keep their __restrict (an outlined OpenMP body loses it, and the gathers from
-/// the slots then might alias the contact stores, which keeps the loop from vectorising).
+/// Nodes [begin, end) of integrate_nodes_kernel; nonzero if a speed ran away. A function of its
+/// own, called once per thread, so that the pointers keep their __restrict: in an outlined OpenMP
+/// body they lose it, the gathers from the slots might then alias the contact stores, and the
+/// loop cannot vectorise.
 template <int width, bool with_contact>
 int integrate_node_range(std::int64_t begin, std::int64_t end, std::int64_t node_count, double dt,
                          const std::int32_t* __restrict slots, const double* __restrict slot_fx,
@@ -280,6 +279,8 @@ int integrate_node_range(std::int64_t begin, std::int64_t end, std::int64_t node
   return runaway;
 }
 
+/// Gathers each node's forces from its slots (`width` per node, slot-major), adds contact forces,
+/// and advances velocity and position by central differences; true if a speed ran away.
 template <int width, bool with_contact>
 bool integrate_nodes_kernel(std::int64_t node_count, double dt, const std::int32_t* slots, const double* slot_fx,
                             const double* slot_fy, double* contact_fx, double* contact_fy, const double* inverse_mass,

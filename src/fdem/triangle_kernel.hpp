@@ -22,8 +22,8 @@ struct DeformationGradient {
   double f00, f01, f10, f11;
 };
 
-[[gnu::always_inline]] inline DeformationGradient deformation_gradient(double x0, double y0, double x1, double y1, double x2, double y2,
-                                                const TriangleReference& r) {
+[[gnu::always_inline]] inline DeformationGradient deformation_gradient(double x0, double y0, double x1, double y1,
+                                                                       double x2, double y2, const TriangleReference& r) {
   const double e1x = x1 - x0, e1y = y1 - y0, e2x = x2 - x0, e2y = y2 - y0;
   return {e1x * r.inverse00 + e2x * r.inverse10, e1x * r.inverse01 + e2x * r.inverse11,
           e1y * r.inverse00 + e2y * r.inverse10, e1y * r.inverse01 + e2y * r.inverse11};
