@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
+#include "contact/potential_contact.hpp"
 #include "fdem/solver.hpp"
 #include "mesh/mesh_generator.hpp"
 
@@ -124,6 +126,43 @@ void BlastDisc9kFragmented(benchmark::State& state) {
   state.counters["overlapping_pairs"] = static_cast<double>(solver->contact_energies().active_pairs);
 }
 BENCHMARK(BlastDisc9kFragmented)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(200);
+
+/// The contact kernel alone (Munjiza's potential both ways with its exact gradient, no friction)
+/// on the candidate pairs of the fragmented disc, as the blast left them: crack faces pressed
+/// together, corner neighbours, near misses. `time_per_overlapping_pair` is the figure to watch.
+void NarrowPhaseBlastPairs(benchmark::State& state) {
+  static const std::vector<std::array<contact::TriangleCorners, 2>> pairs = [] {
+    omp_set_num_threads(1);
+    const std::unique_ptr<fdem::Solver> solver = blast_disc();
+    break_disc(*solver);
+    const auto& x = solver->nodes().x;
+    const auto& y = solver->nodes().y;
+    const auto& triangles = solver->triangles();
+    std::vector<std::array<contact::TriangleCorners, 2>> corners;
+    for (const auto& [a, b] : solver->contact_search()->pair_list().pairs) {
+      std::array<contact::TriangleCorners, 2> pair;
+      for (int k = 0; k < 3; ++k) {
+        pair[0][k] = {x[triangles[a][k]], y[triangles[a][k]]};
+        pair[1][k] = {x[triangles[b][k]], y[triangles[b][k]]};
+      }
+      corners.push_back(pair);
+    }
+    return corners;
+  }();
+  const double penalty = 78.2e9;
+  std::int64_t overlapping = 0;
+  for (const auto& pair : pairs) overlapping += contact::potential_contact(pair[0], pair[1], penalty).active ? 1 : 0;
+  for (auto _ : state)
+    for (const auto& pair : pairs) benchmark::DoNotOptimize(contact::potential_contact(pair[0], pair[1], penalty));
+  state.counters["pairs"] = static_cast<double>(pairs.size());
+  state.counters["overlapping_pairs"] = static_cast<double>(overlapping);
+  state.counters["pairs_per_second"] =
+      benchmark::Counter(static_cast<double>(pairs.size()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["time_per_overlapping_pair"] =
+      benchmark::Counter(static_cast<double>(overlapping) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(NarrowPhaseBlastPairs)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 /// The whole blast of the disc, from intact rock until 2,700 joints have broken: the average
 /// throughput of a run, as a user sees it.
