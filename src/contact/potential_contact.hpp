@@ -94,8 +94,10 @@ struct RegionBoundaries {
 /// the sub-triangle that C extends into: the smaller slope `inward_slope(k)` of f_k along the
 /// edge's inward normal.
 template <typename InwardSlope>
-[[gnu::always_inline]] inline std::array<double, 2> contactor_edge(const std::array<double, 3>& start_value, const std::array<double, 3>& end_value,
-                                     const InwardSlope& inward_slope, Point p0, Point p1, RegionBoundaries& boundaries) {
+[[gnu::always_inline]] inline std::array<double, 2> contactor_edge(const std::array<double, 3>& start_value,
+                                                                   const std::array<double, 3>& end_value,
+                                                                   const InwardSlope& inward_slope, Point p0, Point p1,
+                                                                   RegionBoundaries& boundaries) {
   double low = 0.0, high = 1.0;
   for (int k = 0; k < 3; ++k) {
     const double f0 = start_value[k], f1 = end_value[k];

@@ -99,10 +99,7 @@ TEST(ParticleStress, BondInTensionPullsBothDisks) {
 }
 
 TEST(BoundaryLayer, SidesAreLinedAndSharedOut) {
-  PackingShape shape;
-  shape.kind = PackingShape::Kind::rectangle;
-  shape.width = 0.012;
-  shape.height = 0.008;
+  const PackingShape shape = testing::rectangle(0.012, 0.008);
   const Packing packing = generate_packing(testing::seed004_packing(shape));
   ASSERT_EQ(side_count(shape), 4);
   for (std::int32_t side = 0; side < 4; ++side) {

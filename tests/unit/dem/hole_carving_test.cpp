@@ -17,10 +17,7 @@ namespace brisance::dem {
 namespace {
 
 TEST(HoleCarving, DeletesTheDisksInsideAndLinesTheWall) {
-  PackingShape shape;
-  shape.kind = PackingShape::Kind::rectangle;
-  shape.width = 0.016;
-  shape.height = 0.012;
+  const PackingShape shape = testing::rectangle(0.016, 0.012);
   const Packing whole = generate_packing(testing::seed004_packing(shape));
   const std::vector<PackingHole> holes = {{-0.003, 0.001, 0.005}, {0.004, -0.001, 0.004}};
   const Packing carved = carve_holes(whole, holes);
@@ -88,10 +85,7 @@ TEST(HolePressure, AdiabaticFactorFollowsTheHolesArea) {
   // Moving every lining disk out by u widens the hole to a + u exactly, and the products' pressure
   // falls as (V0/V)^gamma = (a/(a+u))^(2 gamma) (seed 001 eq. 7); moving them in changes nothing
   // (the products only expand); moving half of the wall's shares out by u widens it by u/2.
-  PackingShape shape;
-  shape.kind = PackingShape::Kind::rectangle;
-  shape.width = 0.012;
-  shape.height = 0.012;
+  const PackingShape shape = testing::rectangle(0.012, 0.012);
   const Packing carved = carve_holes(generate_packing(testing::seed004_packing(shape)), {{0.0, 0.0, 0.004}});
   const HoleLining lining = hole_lining(carved, 0);
   const double a = lining.radius, u = 0.2e-3;

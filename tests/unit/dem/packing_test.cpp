@@ -53,10 +53,7 @@ double largest_relative_overlap(const ParticleSet& particles) {
 
 /// A small square with one hole, for the quick tests.
 PackingParameters small_square(std::uint64_t seed, double side = 0.008) {
-  PackingShape shape;
-  shape.kind = PackingShape::Kind::rectangle;
-  shape.width = shape.height = side;
-  PackingParameters parameters = testing::seed004_packing(shape);
+  PackingParameters parameters = testing::seed004_packing(testing::rectangle(side, side));
   parameters.seed = seed;
   return parameters;
 }
