@@ -29,6 +29,22 @@ struct PairForces {
   bool active = false;
 };
 
+/// A triangle's corners from the node arrays.
+inline TriangleCorners corners_of(const NodeView& nodes, const std::array<std::int32_t, 3>& corner_nodes) {
+  return {Point{nodes.x[corner_nodes[0]], nodes.y[corner_nodes[0]]}, Point{nodes.x[corner_nodes[1]], nodes.y[corner_nodes[1]]},
+          Point{nodes.x[corner_nodes[2]], nodes.y[corner_nodes[2]]}};
+}
+
+/// True when the bounding boxes of two triangles do not overlap (touching counts as apart): most
+/// candidate pairs of a buffered list are rejected here, before the separating-axis test.
+inline bool boxes_apart(const TriangleCorners& a, const TriangleCorners& b) {
+  const double a_min_x = std::min({a[0].x, a[1].x, a[2].x}), a_max_x = std::max({a[0].x, a[1].x, a[2].x});
+  const double b_min_x = std::min({b[0].x, b[1].x, b[2].x}), b_max_x = std::max({b[0].x, b[1].x, b[2].x});
+  const double a_min_y = std::min({a[0].y, a[1].y, a[2].y}), a_max_y = std::max({a[0].y, a[1].y, a[2].y});
+  const double b_min_y = std::min({b[0].y, b[1].y, b[2].y}), b_max_y = std::max({b[0].y, b[1].y, b[2].y});
+  return a_max_x <= b_min_x || b_max_x <= a_min_x || a_max_y <= b_min_y || b_max_y <= a_min_y;
+}
+
 /// Pair count below which the loop runs on one thread.
 constexpr std::int64_t minimum_parallel_pairs = 4096;
 
@@ -54,26 +70,15 @@ inline OffsetPotential offset_potential(double energy, double offset) {
   return {excess - 0.5 * offset, 1.0};
 }
 
-/// One pair: potential contact, then friction at the overlap centroid P along the tangent of the
-/// total normal force. The friction force acts on A at P and, reversed, on B at the same P,
+/// One pair's forces from its potential contact `contact` (zero when the triangles do not touch):
+/// the energy offset, then friction at the overlap centroid P along the tangent of the total
+/// normal force. The friction force acts on A at P and, reversed, on B at the same P,
 /// distributed by each triangle's shape functions: momentum and angular momentum balance.
-inline PairForces evaluate_pair(const NodeView& nodes, const std::array<std::int32_t, 3>& a_nodes,
-                                const std::array<std::int32_t, 3>& b_nodes, const LawConstants& law,
-                                double& tangential_force, double& energy_offset, PairStart& start) {
+inline PairForces pair_forces(const NodeView& nodes, const std::array<std::int32_t, 3>& a_nodes,
+                              const std::array<std::int32_t, 3>& b_nodes, const LawConstants& law,
+                              const PairContact& contact, double& tangential_force, double& energy_offset,
+                              PairStart& start) {
   PairForces out;
-  TriangleCorners a, b;
-  for (int k = 0; k < 3; ++k) {
-    a[k] = {nodes.x[a_nodes[k]], nodes.y[a_nodes[k]]};
-    b[k] = {nodes.x[b_nodes[k]], nodes.y[b_nodes[k]]};
-  }
-  // Most candidate pairs of a buffered list do not touch: reject them on their bounding boxes
-  // before the polygon clipping of the potential integrals.
-  const double a_min_x = std::min({a[0].x, a[1].x, a[2].x}), a_max_x = std::max({a[0].x, a[1].x, a[2].x});
-  const double b_min_x = std::min({b[0].x, b[1].x, b[2].x}), b_max_x = std::max({b[0].x, b[1].x, b[2].x});
-  const double a_min_y = std::min({a[0].y, a[1].y, a[2].y}), a_max_y = std::max({a[0].y, a[1].y, a[2].y});
-  const double b_min_y = std::min({b[0].y, b[1].y, b[2].y}), b_max_y = std::max({b[0].y, b[1].y, b[2].y});
-  const bool boxes_apart = a_max_x <= b_min_x || b_max_x <= a_min_x || a_max_y <= b_min_y || b_max_y <= a_min_y;
-  const PairContact contact = boxes_apart ? PairContact{} : potential_contact(a, b, law.penalty);
   // The energy offset W₀ (see ContactPairList): set at the first evaluation, cleared once apart.
   if (start != PairStart::settled) {
     if (start == PairStart::handover) out.handed_over = contact.energy;
@@ -100,6 +105,7 @@ inline PairForces evaluate_pair(const NodeView& nodes, const std::array<std::int
   }
   const Point normal = (1.0 / normal_force) * total;  // pushes A away from B
   const Point tangent{-normal.y, normal.x};
+  const TriangleCorners a = corners_of(nodes, a_nodes), b = corners_of(nodes, b_nodes);
   const std::array<double, 3> weight_a = barycentric(a, contact.overlap_centroid);
   const std::array<double, 3> weight_b = barycentric(b, contact.overlap_centroid);
   Point relative{};
@@ -118,6 +124,39 @@ inline PairForces evaluate_pair(const NodeView& nodes, const std::array<std::int
     out.on_b[k] -= (update.force * weight_b[k]) * tangent;
   }
   return out;
+}
+
+/// Pairs per chunk: the unit of work of a thread, and of the batched narrow phase.
+constexpr std::int64_t chunk_pairs = 256;
+
+/// Evaluates the pairs [begin, end), at most chunk_pairs of them, and hands each pair's forces,
+/// in order, to consume(p, a_nodes, b_nodes, forces). The narrow phase runs batched: the pairs
+/// whose triangles touch (bounding boxes, then the separating-axis test) are gathered first and
+/// evaluated lane_count at a time (touching_contacts); the others get no contact.
+template <typename Consume>
+void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes, const TrianglePair* __restrict pair_ids,
+                    const std::array<std::int32_t, 3>* __restrict corners, const LawConstants& law,
+                    double* __restrict history, double* __restrict energy_offsets, PairStart* __restrict starts,
+                    Consume&& consume) {
+  std::array<TouchingPair, chunk_pairs> touching;
+  std::array<PairContact, chunk_pairs> contacts;
+  std::array<std::int32_t, chunk_pairs> touching_index;
+  std::size_t touching_count = 0;
+  for (std::int64_t p = begin; p < end; ++p) {
+    const TriangleCorners a = corners_of(nodes, corners[pair_ids[p][0]]), b = corners_of(nodes, corners[pair_ids[p][1]]);
+    if (boxes_apart(a, b) || !prepare_pair(a, b, touching[touching_count])) continue;
+    touching_index[touching_count++] = static_cast<std::int32_t>(p - begin);
+  }
+  touching_contacts(std::span(touching.data(), touching_count), law.penalty, std::span(contacts.data(), touching_count));
+  const PairContact apart{};
+  std::size_t next = 0;
+  for (std::int64_t p = begin; p < end; ++p) {
+    const bool touches = next < touching_count && touching_index[next] == p - begin;
+    const PairContact& contact = touches ? contacts[next++] : apart;
+    const auto& a_nodes = corners[pair_ids[p][0]];
+    const auto& b_nodes = corners[pair_ids[p][1]];
+    consume(p, a_nodes, b_nodes, pair_forces(nodes, a_nodes, b_nodes, law, contact, history[p], energy_offsets[p], starts[p]));
+  }
 }
 
 }  // namespace
@@ -187,22 +226,24 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
       build_slot_table(pairs, triangles, node_count);
     double* __restrict slot_x = slot_fx_.data();
     double* __restrict slot_y = slot_fy_.data();
-#pragma omp parallel for if (parallel) schedule(dynamic, 512) \
+    const std::int64_t chunk_count = (pair_count + chunk_pairs - 1) / chunk_pairs;
+#pragma omp parallel for if (parallel) schedule(dynamic) \
     reduction(+ : normal_energy, tangential_energy, dissipated, handed_over, active)
-    for (std::int64_t p = 0; p < pair_count; ++p) {
-      const PairForces forces =
-          evaluate_pair(nodes, corners[pair_ids[p][0]], corners[pair_ids[p][1]], law, history[p], energy_offsets[p], starts[p]);
-      for (int k = 0; k < 3; ++k) {
-        slot_x[6 * p + k] = forces.on_a[k].x;
-        slot_y[6 * p + k] = forces.on_a[k].y;
-        slot_x[6 * p + 3 + k] = forces.on_b[k].x;
-        slot_y[6 * p + 3 + k] = forces.on_b[k].y;
-      }
-      normal_energy += forces.normal_energy;
-      tangential_energy += forces.tangential_energy;
-      dissipated += forces.dissipated;
-      handed_over += forces.handed_over;
-      active += forces.active ? 1 : 0;
+    for (std::int64_t chunk = 0; chunk < chunk_count; ++chunk) {
+      evaluate_chunk(chunk * chunk_pairs, std::min(pair_count, (chunk + 1) * chunk_pairs), nodes, pair_ids, corners, law,
+                     history, energy_offsets, starts, [&](std::int64_t p, const auto&, const auto&, const PairForces& forces) {
+                       for (int k = 0; k < 3; ++k) {
+                         slot_x[6 * p + k] = forces.on_a[k].x;
+                         slot_y[6 * p + k] = forces.on_a[k].y;
+                         slot_x[6 * p + 3 + k] = forces.on_b[k].x;
+                         slot_y[6 * p + 3 + k] = forces.on_b[k].y;
+                       }
+                       normal_energy += forces.normal_energy;
+                       tangential_energy += forces.tangential_energy;
+                       dissipated += forces.dissipated;
+                       handed_over += forces.handed_over;
+                       active += forces.active ? 1 : 0;
+                     });
     }
     const std::int32_t* __restrict gather_nodes = gather_nodes_.data();
     const std::int32_t* __restrict offsets = gather_offsets_.data();
@@ -241,23 +282,25 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
       }
       // Static chunks: each thread's buffer, and so the sum, is the same run to run for a given
       // thread count (dynamic scheduling would make the summation order vary).
-#pragma omp for schedule(static, 256)
-      for (std::int64_t p = 0; p < pair_count; ++p) {
-        const auto& a_nodes = corners[pair_ids[p][0]];
-        const auto& b_nodes = corners[pair_ids[p][1]];
-        const PairForces forces = evaluate_pair(nodes, a_nodes, b_nodes, law, history[p], energy_offsets[p], starts[p]);
-        handed_over += forces.handed_over;
-        if (!forces.active) continue;
-        for (int k = 0; k < 3; ++k) {
-          own_x[a_nodes[k]] += forces.on_a[k].x;
-          own_y[a_nodes[k]] += forces.on_a[k].y;
-          own_x[b_nodes[k]] += forces.on_b[k].x;
-          own_y[b_nodes[k]] += forces.on_b[k].y;
-        }
-        normal_energy += forces.normal_energy;
-        tangential_energy += forces.tangential_energy;
-        dissipated += forces.dissipated;
-        active += 1;
+      const std::int64_t chunk_count = (pair_count + chunk_pairs - 1) / chunk_pairs;
+#pragma omp for schedule(static, 1)
+      for (std::int64_t chunk = 0; chunk < chunk_count; ++chunk) {
+        evaluate_chunk(chunk * chunk_pairs, std::min(pair_count, (chunk + 1) * chunk_pairs), nodes, pair_ids, corners,
+                       law, history, energy_offsets, starts,
+                       [&](std::int64_t, const auto& a_nodes, const auto& b_nodes, const PairForces& forces) {
+                         handed_over += forces.handed_over;
+                         if (!forces.active) return;
+                         for (int k = 0; k < 3; ++k) {
+                           own_x[a_nodes[k]] += forces.on_a[k].x;
+                           own_y[a_nodes[k]] += forces.on_a[k].y;
+                           own_x[b_nodes[k]] += forces.on_b[k].x;
+                           own_y[b_nodes[k]] += forces.on_b[k].y;
+                         }
+                         normal_energy += forces.normal_energy;
+                         tangential_energy += forces.tangential_energy;
+                         dissipated += forces.dissipated;
+                         active += 1;
+                       });
       }
       // The implicit barrier above makes every copy complete before the node-wise sum.
       if (threads > 1) {

@@ -33,30 +33,42 @@
 /// penalty so that overlaps stay a small fraction of the element size.
 ///
 /// Triangles must be counter-clockwise; a triangle of non-positive area produces no force.
+///
+/// The kernel evaluates a batch of pairs side by side, one per lane (touching_contacts; see
+/// contact/lanes.hpp), so data-dependent branches are written as selects (`mask ? a : b`) and
+/// masked sums. Its functions are templates on the coordinate type: the test oracle
+/// (tests/unit/contact/polygon_contact_reference.hpp) shares the region terms for one pair.
 #include <algorithm>
+#include <span>
 
 #include "contact/geometry.hpp"
+#include "contact/lanes.hpp"
 
 namespace brisance::contact {
 
 /// One direction of the potential contact: the contactor C immersed in the potential of target T.
-struct ImmersionTerms {
-  double energy = 0.0;                     ///< ∫_{C∩T} φ_T dA [m²] (times p gives J/m)
-  double overlap_area = 0.0;               ///< |C ∩ T| [m²]
-  Point overlap_moment{};                  ///< ∫_{C∩T} P dA [m³]
-  std::array<Point, 3> contactor_gradient{};  ///< ∂energy/∂c_m [m]
-  std::array<Point, 3> target_gradient{};     ///< ∂energy/∂t_i [m]
+template <typename Real>
+struct BasicImmersionTerms {
+  Real energy{};                                    ///< ∫_{C∩T} φ_T dA [m²] (times p gives J/m)
+  Real overlap_area{};                              ///< |C ∩ T| [m²]
+  Vector2<Real> overlap_moment{};                   ///< ∫_{C∩T} P dA [m³]
+  std::array<Vector2<Real>, 3> contactor_gradient{};  ///< ∂energy/∂c_m [m]
+  std::array<Vector2<Real>, 3> target_gradient{};     ///< ∂energy/∂t_i [m]
 };
+using ImmersionTerms = BasicImmersionTerms<double>;
 
 /// Where the corners of one triangle lie relative to the edge lines of another:
 /// sides[m][k] = (e_{k+1} − e_k) × (p_m − e_k), twice the signed area of (e_k, e_{k+1}, p_m),
 /// positive when corner m lies left of (inside) edge k.
-using EdgeSides = std::array<std::array<double, 3>, 3>;
+template <typename Real>
+using BasicEdgeSides = std::array<std::array<Real, 3>, 3>;
+using EdgeSides = BasicEdgeSides<double>;
 
-inline EdgeSides edge_sides(const TriangleCorners& points, const TriangleCorners& edges) {
-  EdgeSides sides;
+template <typename Real>
+inline BasicEdgeSides<Real> edge_sides(const Corners<Real>& points, const Corners<Real>& edges) {
+  BasicEdgeSides<Real> sides;
   for (int k = 0; k < 3; ++k) {
-    const Point origin = edges[k], direction = edges[(k + 1) % 3] - edges[k];
+    const Vector2<Real> origin = edges[k], direction = edges[(k + 1) % 3] - edges[k];
     for (int m = 0; m < 3; ++m) sides[m][k] = cross(direction, points[m] - origin);
   }
   return sides;
@@ -72,90 +84,83 @@ inline bool separated_by_an_edge(const EdgeSides& sides) {
 
 namespace detail {
 
-/// A straight piece p → q of the boundary of a region, oriented with the region on its left.
-struct BoundarySegment {
-  Point p, q;
-};
+/// Area and first moment of the three regions C ∩ S_k by Green's theorem, summed segment by
+/// segment over each region's boundary (oriented with the region on its left):
+/// A_k = ½ Σ p × q and M_k = Σ (p × q)(p + q)/6, with p, q relative to O_k, the first point of
+/// the region's boundary, so that round-off scales with the region's size, as it would for a
+/// polygon clipped in place (about the centroid, a sliver's energy lost six digits).
+template <typename Real>
+struct RegionSums {
+  std::array<Vector2<Real>, 3> origin{};
+  std::array<Mask<Real>, 3> started{};
+  std::array<BasicAreaMoment<Real>, 3> region{};  ///< about origin[k]
 
-/// The boundary pieces of the three regions C ∩ S_k, one list per region: at most one per
-/// contactor edge, the part of target edge k, and the parts of the two lines G t_k, G t_{k+1}.
-struct RegionBoundaries {
-  std::array<std::array<BoundarySegment, 6>, 3> segment;
-  std::array<int, 3> count{};
-  void add(Point p, Point q, int region) { segment[region][count[region]++] = {p, q}; }
+  /// Adds the segment p → q, where `valid`, to region k.
+  [[gnu::always_inline]] void add(int k, Vector2<Real> p, Vector2<Real> q, Mask<Real> valid) {
+    const Mask<Real> first = valid & (!started[k]);
+    origin[k] = {first ? p.x : origin[k].x, first ? p.y : origin[k].y};
+    started[k] = started[k] | valid;
+    const Vector2<Real> from = p - origin[k], to = q - origin[k];
+    const Real twice = cross(from, to);
+    region[k].area += valid ? 0.5 * twice : Real{};
+    region[k].moment.x += valid ? (twice / 6.0) * (from.x + to.x) : Real{};
+    region[k].moment.y += valid ? (twice / 6.0) * (from.y + to.y) : Real{};
+  }
 };
 
 /// The contactor edge p0 → p1 in the target's potential, with f_k(u) = 3 a_k(P(u))/A the three
 /// linear functions whose lower envelope is φ_T on the edge (clipped where any is negative,
 /// outside T; a point on T's boundary counts as inside). Returns ∫φ_T N dΓ with N = 1 − u and u
-/// the edge's linear shape functions, as ∫φ(1 − u) du and ∫φ u du. The edge splits into at most
-/// three pieces, one per line of the envelope; the piece where f_k is lowest lies in the
-/// sub-triangle S_k and bounds C ∩ S_k. An edge on a line G t_i, where two tie all along, goes to
-/// the sub-triangle that C extends into: the smaller slope `inward_slope(k)` of f_k along the
-/// edge's inward normal.
-template <typename InwardSlope>
-[[gnu::always_inline]] inline std::array<double, 2> contactor_edge(const std::array<double, 3>& start_value,
-                                                                   const std::array<double, 3>& end_value,
-                                                                   const InwardSlope& inward_slope, Point p0, Point p1,
-                                                                   RegionBoundaries& boundaries) {
-  double low = 0.0, high = 1.0;
+/// the edge's linear shape functions, as ∫φ(1 − u) du and ∫φ u du, and adds the edge's pieces to
+/// the regions they bound.
+///
+/// Where f_k is lowest the edge lies in the sub-triangle S_k and bounds C ∩ S_k. That set is an
+/// interval (f_k − f_j ≤ 0 is a half-line for each other line j), so each line gets its own
+/// piece, the part of [low, high] where it lies below both others: three pieces of known
+/// region, some empty. An edge on a line G t_i, where two lines tie all along, goes to the
+/// sub-triangle that C extends into: the smaller slope `inward_slope[k]` of f_k along the edge's
+/// inward normal (then the lower index).
+template <typename Real>
+[[gnu::always_inline]] inline std::array<Real, 2> contactor_edge(const std::array<Real, 3>& start,
+                                                                 const std::array<Real, 3>& end,
+                                                                 const std::array<Real, 3>& inward_slope,
+                                                                 Vector2<Real> p0, Vector2<Real> p1,
+                                                                 RegionSums<Real>& sums) {
+  Real low{}, high = broadcast<Real>(1.0);
+  Mask<Real> outside = no_lanes<Real>();
   for (int k = 0; k < 3; ++k) {
-    const double f0 = start_value[k], f1 = end_value[k];
-    if (f0 < 0.0 && f1 < 0.0) return {0.0, 0.0};
-    if (f0 < 0.0) low = std::max(low, f0 / (f0 - f1));
-    if (f1 < 0.0) high = std::min(high, f0 / (f0 - f1));
+    const Real f0 = start[k], f1 = end[k], root = f0 / (f0 - f1);
+    outside = outside | ((f0 < 0.0) & (f1 < 0.0));
+    low = (f0 < 0.0) & (low < root) ? root : low;
+    high = (f1 < 0.0) & (root < high) ? root : high;
   }
-  if (!(low < high)) return {0.0, 0.0};
+  const Mask<Real> inside = (!outside) & (low < high);
 
-  auto value = [&](int k, double u) { return start_value[k] + (end_value[k] - start_value[k]) * u; };
-  // The line that is lowest just inside the interval from u, going forwards (direction +1) or
-  // backwards (−1): the smallest value, then the smallest slope that way, then into C.
-  auto lowest = [&](double u, double direction) {
-    int best = 0;
-    for (int k = 1; k < 3; ++k) {
-      const double v = value(k, u), w = value(best, u);
-      const double slope = direction * (end_value[k] - start_value[k]), best_slope = direction * (end_value[best] - start_value[best]);
-      if (v < w || (v == w && (slope < best_slope || (slope == best_slope && inward_slope(k) < inward_slope(best))))) best = k;
+  const Vector2<Real> edge = p1 - p0;
+  Real integral_start{}, integral_end{};
+  for (int k = 0; k < 3; ++k) {
+    // The part of [low, high] where f_k − f_j = g0 + (g1 − g0) u ≤ 0 for both other lines j.
+    Real u0 = low, u1 = high;
+    Mask<Real> valid = inside;
+    for (const int j : {(k + 1) % 3, (k + 2) % 3}) {
+      const Real g0 = start[k] - start[j], g1 = end[k] - end[j], root = g0 / (g0 - g1);
+      const Mask<Real> above_at_start = g0 > 0.0, above_at_end = g1 > 0.0;
+      const Mask<Real> tied = (g0 == 0.0) & (g1 == 0.0);
+      const Mask<Real> wins_tie = k < j ? inward_slope[k] <= inward_slope[j] : inward_slope[k] < inward_slope[j];
+      valid = valid & (!(above_at_start & above_at_end)) & (!(tied & (!wins_tie)));
+      u0 = above_at_start & (!above_at_end) & (u0 < root) ? root : u0;
+      u1 = (!above_at_start) & above_at_end & (root < u1) ? root : u1;
     }
-    return best;
-  };
-  auto crossing = [&](int a, int b, double low_end, double high_end) {
-    const double g0 = start_value[a] - start_value[b], g1 = end_value[a] - end_value[b];
-    return std::clamp(g0 / (g0 - g1), low_end, high_end);
-  };
-  // The lower envelope of three lines meets each of them at most once: one piece when the same
-  // line is lowest at both ends, else two, or three when the third line dips below the crossing.
-  std::array<double, 4> breaks{low, high, high, high};
-  std::array<int, 3> line{lowest(low, 1.0), 0, 0};
-  int pieces = 1;
-  if (const int last = lowest(high, -1.0); last != line[0]) {
-    const int first = line[0], third = 3 - first - last;
-    const double meeting = crossing(first, last, low, high);
-    if (value(third, meeting) < value(first, meeting)) {
-      const double enter = crossing(first, third, low, high);
-      breaks = {low, enter, crossing(third, last, enter, high), high};
-      line = {first, third, last};
-      pieces = 3;
-    } else {
-      breaks[1] = meeting;
-      line[1] = last;
-      pieces = 2;
-    }
-  }
-  const Point edge = p1 - p0;
-  // φ N is quadratic in u on each piece (φ = f_k there, linear): Simpson's rule is exact.
-  double integral_start = 0.0, integral_end = 0.0;
-  for (int piece = 0; piece < pieces; ++piece) {
-    const double u0 = breaks[piece], u1 = breaks[piece + 1];
-    if (!(u1 > u0)) continue;
-    const int region = line[piece];
-    const double phi0 = value(region, u0), phi1 = value(region, u1);
-    const double middle = 0.5 * (u0 + u1), phi_middle = 0.5 * (phi0 + phi1);
-    const double weight = (u1 - u0) / 6.0;
-    const double moment_u = weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
-    integral_end += moment_u;
-    integral_start += weight * (phi0 + 4.0 * phi_middle + phi1) - moment_u;
-    boundaries.add(p0 + u0 * edge, p0 + u1 * edge, region);
+    valid = valid & (u0 < u1);
+    // φ N is quadratic in u on the piece (φ = f_k there, linear): Simpson's rule is exact.
+    const Real slope = end[k] - start[k];
+    const Real phi0 = start[k] + slope * u0, phi1 = start[k] + slope * u1;
+    const Real middle = 0.5 * (u0 + u1), phi_middle = 0.5 * (phi0 + phi1);
+    const Real weight = (u1 - u0) / 6.0;
+    const Real moment_u = weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
+    integral_end += valid ? moment_u : Real{};
+    integral_start += valid ? weight * (phi0 + 4.0 * phi_middle + phi1) - moment_u : Real{};
+    sums.add(k, p0 + u0 * edge, p0 + u1 * edge, valid);
   }
   return {integral_start, integral_end};
 }
@@ -163,41 +168,46 @@ template <typename InwardSlope>
 /// Adds the terms of the region C ∩ S_k, with area and first moment `region`, to the immersion:
 /// its area and moment, its energy and its part of the target gradient. `ta`, `tb` are the
 /// corners t_k, t_{k+1} in the frame of the region's moment; φ = scale · a_k on S_k.
-inline void add_sub_triangle_terms(ImmersionTerms& terms, int k, const AreaMoment& region, Point ta, Point tb,
-                                   double scale) {
+template <typename Real>
+inline void add_sub_triangle_terms(BasicImmersionTerms<Real>& terms, int k, const BasicAreaMoment<Real>& region,
+                                   Vector2<Real> ta, Vector2<Real> tb, Real scale) {
   terms.overlap_area += region.area;
   terms.overlap_moment += region.moment;
   // a_k(P) = ½ (tb − ta) × (P − ta) is linear in P, so ∫ a_k dA = ½ (tb − ta) × (M − A ta).
   terms.energy += scale * 0.5 * cross(tb - ta, region.moment - region.area * ta);
   // ∂a_k/∂ta = ½ (tb_y − P_y, P_x − tb_x) and ∂a_k/∂tb = ½ (P_y − ta_y, ta_x − P_x), integrated.
-  const double half_scale = 0.5 * scale;
-  terms.target_gradient[k] += half_scale * Point{region.area * tb.y - region.moment.y, region.moment.x - region.area * tb.x};
+  const Real half_scale = 0.5 * scale;
+  terms.target_gradient[k] +=
+      half_scale * Vector2<Real>{region.area * tb.y - region.moment.y, region.moment.x - region.area * tb.x};
   terms.target_gradient[(k + 1) % 3] +=
-      half_scale * Point{region.moment.y - region.area * ta.y, region.area * ta.x - region.moment.x};
+      half_scale * Vector2<Real>{region.moment.y - region.area * ta.y, region.area * ta.x - region.moment.x};
 }
 
 /// φ carries 1/A_T: ∂φ/∂t_i ⊃ −(φ/A_T) ∂A_T/∂t_i, with ∂A_T/∂t_i = ½ (y_{i+1} − y_{i+2}, x_{i+2} − x_{i+1});
 /// added to the target gradient once the energy is complete.
-inline void add_area_change_terms(ImmersionTerms& terms, const TriangleCorners& target) {
-  const double area_factor = terms.energy / twice_signed_area(target);
+template <typename Real>
+inline void add_area_change_terms(BasicImmersionTerms<Real>& terms, const Corners<Real>& target) {
+  const Real area_factor = terms.energy / twice_signed_area(target);
   for (int i = 0; i < 3; ++i) {
-    const Point next = target[(i + 1) % 3], after = target[(i + 2) % 3];
-    terms.target_gradient[i] -= area_factor * Point{next.y - after.y, after.x - next.x};
+    const Vector2<Real> next = target[(i + 1) % 3], after = target[(i + 2) % 3];
+    terms.target_gradient[i] -= area_factor * Vector2<Real>{next.y - after.y, after.x - next.x};
   }
 }
 
 /// The part [low, high] of the segment from parameter 0 to 1 strictly inside the contactor, from
-/// the contactor's three edge functions at its ends (g > 0 inside); false when none is.
-inline bool strictly_inside(const std::array<double, 3>& start_side, const std::array<double, 3>& end_side, double& low,
-                            double& high) {
-  low = 0.0, high = 1.0;
+/// the contactor's three edge functions at its ends (g > 0 inside); the mask says where there is one.
+template <typename Real>
+[[gnu::always_inline]] inline Mask<Real> strictly_inside(const std::array<Real, 3>& start_side,
+                                                         const std::array<Real, 3>& end_side, Real& low, Real& high) {
+  low = Real{}, high = broadcast<Real>(1.0);
+  Mask<Real> any = !no_lanes<Real>();
   for (int e = 0; e < 3; ++e) {
-    const double g0 = start_side[e], g1 = end_side[e];
-    if (!(g0 > 0.0) && !(g1 > 0.0)) return false;
-    if (!(g0 > 0.0)) low = std::max(low, g0 / (g0 - g1));
-    if (!(g1 > 0.0)) high = std::min(high, g0 / (g0 - g1));
+    const Real g0 = start_side[e], g1 = end_side[e], root = g0 / (g0 - g1);
+    any = any & ((g0 > 0.0) | (g1 > 0.0));
+    low = (!(g0 > 0.0)) & (low < root) ? root : low;
+    high = (!(g1 > 0.0)) & (root < high) ? root : high;
   }
-  return low < high;
+  return any & (low < high);
 }
 
 }  // namespace detail
@@ -208,71 +218,58 @@ inline bool strictly_inside(const std::array<double, 3>& start_side, const std::
 /// and of positive area, and not separated.
 ///
 /// The area A_k and first moment M_k of each region C ∩ S_k come from Green's theorem over its
-/// boundary, with no polygon clipped: the pieces of C's edges inside S_k (found by the edge
-/// integrals), the part of T's edge k inside C, and the parts of the lines G t_k and G t_{k+1}
-/// inside C. Each region's sums are taken about a point of its own boundary, so that round-off
-/// scales with the region's size, as it would for a polygon clipped in place (about the centroid,
-/// a sliver's energy lost six digits). T's lines count only where
-/// strictly inside C, C's edges where inside or on T, so that an edge of C lying on a line of T
-/// (a closed crack) bounds its region once.
-inline ImmersionTerms immerse(const TriangleCorners& contactor, const TriangleCorners& target,
-                              const EdgeSides& contactor_sides, const EdgeSides& target_sides) {
-  ImmersionTerms terms;
-  const double target_area = 0.5 * twice_signed_area(target);
-  const double scale = 3.0 / target_area;  // φ = scale · a_k on S_k
-  const Point centroid = (1.0 / 3.0) * (target[0] + target[1] + target[2]);
-  detail::RegionBoundaries boundaries;
+/// boundary (detail::RegionSums), with no polygon clipped: the pieces of C's edges inside S_k
+/// (found by the edge integrals), the part of T's edge k inside C, and the parts of the lines
+/// G t_k and G t_{k+1} inside C. T's lines count only where strictly inside C, C's edges where
+/// inside or on T, so that an edge of C lying on a line of T (a closed crack) bounds its region once.
+template <typename Real>
+inline BasicImmersionTerms<Real> immerse(const Corners<Real>& contactor, const Corners<Real>& target,
+                                         const BasicEdgeSides<Real>& contactor_sides,
+                                         const BasicEdgeSides<Real>& target_sides) {
+  BasicImmersionTerms<Real> terms;
+  const Real target_area = 0.5 * twice_signed_area(target);
+  const Real scale = 3.0 / target_area;  // φ = scale · a_k on S_k
+  const Vector2<Real> centroid = (1.0 / 3.0) * (target[0] + target[1] + target[2]);
+  detail::RegionSums<Real> sums;
 
   // Contactor edges inside T: ∫ φ_T N_m n ds, where n ds = (e_y, −e_x) du (outward, CCW); and
   // their pieces in each S_k. f_k at contactor corner m is scale · a_k = scale · ½ sides[m][k].
-  std::array<std::array<double, 3>, 3> corner_value;
+  std::array<std::array<Real, 3>, 3> corner_value;
   for (int m = 0; m < 3; ++m)
     for (int k = 0; k < 3; ++k) corner_value[m][k] = 0.5 * scale * contactor_sides[m][k];
   for (int m = 0; m < 3; ++m) {
     const int next = (m + 1) % 3;
-    const Point edge = contactor[next] - contactor[m];
-    const Point inward{-edge.y, edge.x};
+    const Vector2<Real> edge = contactor[next] - contactor[m];
+    const Vector2<Real> inward{-edge.y, edge.x};
     // The slope of f_k into C, wanted only to break an exact tie on a line G t_i.
-    auto inward_slope = [&](int k) { return cross(target[(k + 1) % 3] - target[k], inward); };
+    std::array<Real, 3> inward_slope;
+    for (int k = 0; k < 3; ++k) inward_slope[k] = cross(target[(k + 1) % 3] - target[k], inward);
     const auto [start, end] =
-        detail::contactor_edge(corner_value[m], corner_value[next], inward_slope, contactor[m], contactor[next], boundaries);
-    if (start == 0.0 && end == 0.0) continue;
-    const Point normal_length{edge.y, -edge.x};
+        detail::contactor_edge(corner_value[m], corner_value[next], inward_slope, contactor[m], contactor[next], sums);
+    const Vector2<Real> normal_length{edge.y, -edge.x};
     terms.contactor_gradient[m] += start * normal_length;
     terms.contactor_gradient[next] += end * normal_length;
   }
   // T's edge k inside C bounds C ∩ S_k; the line from G to t_i bounds S_i (outwards from G) and
   // S_{i−1} (inwards). C's edge functions are linear, so at G they are the mean of the corners'.
-  std::array<double, 3> centroid_side;
+  std::array<Real, 3> centroid_side;
   for (int e = 0; e < 3; ++e) centroid_side[e] = (target_sides[0][e] + target_sides[1][e] + target_sides[2][e]) / 3.0;
   for (int k = 0; k < 3; ++k) {
     const int next = (k + 1) % 3;
-    double low, high;
-    if (detail::strictly_inside(target_sides[k], target_sides[next], low, high)) {
-      const Point edge = target[next] - target[k];
-      boundaries.add(target[k] + low * edge, target[k] + high * edge, k);
-    }
-    if (detail::strictly_inside(centroid_side, target_sides[k], low, high)) {
-      const Point ray = target[k] - centroid;
-      const Point p = centroid + low * ray, q = centroid + high * ray;
-      boundaries.add(p, q, k);
-      boundaries.add(q, p, (k + 2) % 3);
-    }
+    Real low, high;
+    const Mask<Real> on_edge = detail::strictly_inside(target_sides[k], target_sides[next], low, high);
+    const Vector2<Real> edge = target[next] - target[k];
+    sums.add(k, target[k] + low * edge, target[k] + high * edge, on_edge);
+    const Mask<Real> on_ray = detail::strictly_inside(centroid_side, target_sides[k], low, high);
+    const Vector2<Real> ray = target[k] - centroid;
+    const Vector2<Real> p = centroid + low * ray, q = centroid + high * ray;
+    sums.add(k, p, q, on_ray);
+    sums.add((k + 2) % 3, q, p, on_ray);
   }
-  // Green's theorem about a point O_k of each region, its first boundary point:
-  // A_k = ½ Σ p × q and M_k = Σ (p × q)(p + q)/6, with p, q relative to O_k.
   for (int k = 0; k < 3; ++k) {
-    if (boundaries.count[k] == 0) continue;
-    const Point origin = boundaries.segment[k][0].p;
-    AreaMoment region;
-    for (int s = 0; s < boundaries.count[k]; ++s) {
-      const Point p = boundaries.segment[k][s].p - origin, q = boundaries.segment[k][s].q - origin;
-      const double twice = cross(p, q);
-      region.area += 0.5 * twice;
-      region.moment += (twice / 6.0) * (p + q);
-    }
-    detail::add_sub_triangle_terms(terms, k, region, target[k] - origin, target[(k + 1) % 3] - origin, scale);
-    terms.overlap_moment += region.area * origin;  // back to the caller's frame
+    const Vector2<Real> origin = sums.origin[k];
+    detail::add_sub_triangle_terms(terms, k, sums.region[k], target[k] - origin, target[(k + 1) % 3] - origin, scale);
+    terms.overlap_moment += sums.region[k].area * origin;  // back to the caller's frame
   }
   detail::add_area_change_terms(terms, target);
   return terms;
@@ -286,14 +283,16 @@ inline bool triangles_separated(const TriangleCorners& a, const TriangleCorners&
 
 /// Potential contact between triangles A and B: nodal forces −∂W/∂x [N/m], the energy W [J/m],
 /// and the overlap area and centroid (where friction acts).
-struct PairContact {
-  std::array<Point, 3> force_a{};  ///< on A's corners [N/m]
-  std::array<Point, 3> force_b{};  ///< on B's corners [N/m]
-  double energy = 0.0;             ///< W = p(∫_{A∩B} φ_B + ∫_{A∩B} φ_A) dA [J/m]
-  double overlap_area = 0.0;       ///< |A ∩ B| [m²]
-  Point overlap_centroid{};        ///< centroid of A ∩ B [m]
-  bool active = false;             ///< the triangles overlap
+template <typename Real>
+struct BasicPairContact {
+  std::array<Vector2<Real>, 3> force_a{};  ///< on A's corners [N/m]
+  std::array<Vector2<Real>, 3> force_b{};  ///< on B's corners [N/m]
+  Real energy{};                           ///< W = p(∫_{A∩B} φ_B + ∫_{A∩B} φ_A) dA [J/m]
+  Real overlap_area{};                     ///< |A ∩ B| [m²]
+  Vector2<Real> overlap_centroid{};        ///< centroid of A ∩ B [m]
+  Mask<Real> active{};                     ///< the triangles overlap
 };
+using PairContact = BasicPairContact<double>;
 
 /// A triangle's corners relative to `origin`.
 inline TriangleCorners shifted(const TriangleCorners& corners, Point origin) {
@@ -302,41 +301,70 @@ inline TriangleCorners shifted(const TriangleCorners& corners, Point origin) {
 
 /// The pair's contact from its two directions, A in B's potential and B in A's, with penalty p
 /// [Pa], the immersion terms taken in a frame shifted by −origin: W = p (W_AB + W_BA), forces
-/// −p ∂W/∂x, and the overlap (inactive when neither direction finds one).
-inline PairContact combine_directions(const ImmersionTerms& a_in_b, const ImmersionTerms& b_in_a, double penalty,
-                                      Point origin) {
-  PairContact result;
-  if (!(a_in_b.overlap_area > 0.0) && !(b_in_a.overlap_area > 0.0)) return result;
-  result.active = true;
+/// −p ∂W/∂x, and the overlap (all zero, inactive, where neither direction finds one).
+template <typename Real>
+inline BasicPairContact<Real> combine_directions(const BasicImmersionTerms<Real>& a_in_b,
+                                                 const BasicImmersionTerms<Real>& b_in_a, double penalty,
+                                                 Vector2<Real> origin) {
+  BasicPairContact<Real> result;
+  const Mask<Real> active = (a_in_b.overlap_area > 0.0) | (b_in_a.overlap_area > 0.0);
+  result.active = active;
+  auto where_active = [&](Vector2<Real> v) { return Vector2<Real>{active ? v.x : Real{}, active ? v.y : Real{}}; };
   for (int i = 0; i < 3; ++i) {
-    result.force_a[i] = -penalty * (a_in_b.contactor_gradient[i] + b_in_a.target_gradient[i]);
-    result.force_b[i] = -penalty * (a_in_b.target_gradient[i] + b_in_a.contactor_gradient[i]);
+    result.force_a[i] = where_active(-penalty * (a_in_b.contactor_gradient[i] + b_in_a.target_gradient[i]));
+    result.force_b[i] = where_active(-penalty * (a_in_b.target_gradient[i] + b_in_a.contactor_gradient[i]));
   }
-  result.energy = penalty * (a_in_b.energy + b_in_a.energy);
+  result.energy = active ? penalty * (a_in_b.energy + b_in_a.energy) : Real{};
   // Both directions split the same region; take the larger sum against round-off slivers.
-  const ImmersionTerms& region = a_in_b.overlap_area >= b_in_a.overlap_area ? a_in_b : b_in_a;
-  result.overlap_area = region.overlap_area;
-  result.overlap_centroid = (1.0 / region.overlap_area) * region.overlap_moment + origin;
+  const Mask<Real> first = a_in_b.overlap_area >= b_in_a.overlap_area;
+  const Real area = first ? a_in_b.overlap_area : b_in_a.overlap_area;
+  const Vector2<Real> moment{first ? a_in_b.overlap_moment.x : b_in_a.overlap_moment.x,
+                             first ? a_in_b.overlap_moment.y : b_in_a.overlap_moment.y};
+  result.overlap_area = active ? area : Real{};
+  result.overlap_centroid = where_active((1.0 / area) * moment + origin);
   return result;
 }
 
+/// A pair ready for the kernel: corners relative to `origin` (A's first corner), so that
+/// round-off scales with the triangles' size, not with their distance from the origin.
+struct TouchingPair {
+  TriangleCorners a, b;
+  Point origin;
+};
+
+/// Shifts a pair and tests it: false when it cannot touch (a triangle of non-positive area, or
+/// an edge line separates them; touching counts as separated).
+inline bool prepare_pair(const TriangleCorners& a_absolute, const TriangleCorners& b_absolute, TouchingPair& pair) {
+  pair.origin = a_absolute[0];
+  pair.a = shifted(a_absolute, pair.origin);
+  pair.b = shifted(b_absolute, pair.origin);
+  if (!(twice_signed_area(pair.a) > 0.0) || !(twice_signed_area(pair.b) > 0.0)) return false;
+  return !triangles_separated(pair.a, pair.b);
+}
+
+/// The contact of a prepared pair, or of a batch of them, one per lane.
+template <typename Real>
+inline BasicPairContact<Real> prepared_contact(const Corners<Real>& a, const Corners<Real>& b, Vector2<Real> origin,
+                                               double penalty) {
+  const BasicEdgeSides<Real> b_against_a = edge_sides(b, a), a_against_b = edge_sides(a, b);
+  const BasicImmersionTerms<Real> a_in_b = immerse(a, b, a_against_b, b_against_a);
+  const BasicImmersionTerms<Real> b_in_a = immerse(b, a, b_against_a, a_against_b);
+  return combine_directions(a_in_b, b_in_a, penalty, origin);
+}
+
+/// The contacts of prepared pairs (prepare_pair returned true), lane_count at a time, each the
+/// same in every lane and batch. out.size() == pairs.size().
+void touching_contacts(std::span<const TouchingPair> pairs, double penalty, std::span<PairContact> out);
+
 /// Munjiza's potential contact force both ways (A in B's potential, then B in A's), with penalty
-/// p [Pa]. Coordinates are taken relative to A's first corner so that round-off scales with the
-/// triangles' size, not with their distance from the origin.
+/// p [Pa]: one pair through the batched kernel, so that it gives the numbers a pair gets in a
+/// ContactForces batch.
 inline PairContact potential_contact(const TriangleCorners& a_absolute, const TriangleCorners& b_absolute,
                                      double penalty) {
-  const Point origin = a_absolute[0];
-  const TriangleCorners a = shifted(a_absolute, origin), b = shifted(b_absolute, origin);
-  if (!(twice_signed_area(a) > 0.0) || !(twice_signed_area(b) > 0.0)) return {};
-  // The 18 side values serve the separating-axis test and both directions' integrals; the
-  // second nine are not needed when the first already separate the pair.
-  const EdgeSides b_against_a = edge_sides(b, a);
-  if (separated_by_an_edge(b_against_a)) return {};
-  const EdgeSides a_against_b = edge_sides(a, b);
-  if (separated_by_an_edge(a_against_b)) return {};
-  const ImmersionTerms a_in_b = immerse(a, b, a_against_b, b_against_a);
-  const ImmersionTerms b_in_a = immerse(b, a, b_against_a, a_against_b);
-  return combine_directions(a_in_b, b_in_a, penalty, origin);
+  TouchingPair pair;
+  PairContact contact;
+  if (prepare_pair(a_absolute, b_absolute, pair)) touching_contacts(std::span(&pair, 1), penalty, std::span(&contact, 1));
+  return contact;
 }
 
 }  // namespace brisance::contact

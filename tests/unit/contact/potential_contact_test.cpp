@@ -210,6 +210,38 @@ TEST(PotentialContact, MatchesPolygonClippingOnCrackFaces) {
   }
 }
 
+TEST(PotentialContact, BatchesGiveEachPairItsOwnResult) {
+  // touching_contacts runs lane_count pairs side by side: every lane takes every branch's
+  // arithmetic and keeps its own by masks, so a pair's result must not depend on its neighbours
+  // in the batch. Mixed batches: overlaps of all kinds, crack faces, a touching pair, odd sizes.
+  std::mt19937 random(47);
+  std::vector<TouchingPair> pairs;
+  for (int trial = 0; pairs.size() < 203; ++trial) {
+    TriangleCorners a = random_corners(random, 0.0, 0.0, 1.0), b = random_corners(random, 0.9, 0.2, 1.0);
+    if (trial % 3 == 0) {
+      a = {Point{0.0, 0.0}, Point{1.0, 0.0}, Point{0.5, 0.7}};
+      b = {Point{0.1, 1e-6 * trial}, Point{0.4, -0.6}, Point{1.1, 1e-6}};
+    }
+    TouchingPair pair;
+    if (prepare_pair(a, b, pair)) pairs.push_back(pair);
+  }
+  std::vector<PairContact> batched(pairs.size());
+  touching_contacts(pairs, 1e9, batched);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    PairContact alone;
+    touching_contacts(std::span(&pairs[i], 1), 1e9, std::span(&alone, 1));
+    ASSERT_EQ(batched[i].active, alone.active) << "pair " << i;
+    EXPECT_EQ(batched[i].energy, alone.energy) << "pair " << i;
+    EXPECT_EQ(batched[i].overlap_area, alone.overlap_area) << "pair " << i;
+    EXPECT_EQ(batched[i].overlap_centroid.x, alone.overlap_centroid.x) << "pair " << i;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(batched[i].force_a[k].x, alone.force_a[k].x) << "pair " << i;
+      EXPECT_EQ(batched[i].force_b[k].y, alone.force_b[k].y) << "pair " << i;
+    }
+  }
+  EXPECT_THROW(touching_contacts(pairs, 1e9, std::span(batched.data(), 3)), std::invalid_argument);
+}
+
 TEST(PotentialContact, SymmetricInTheOrderOfThePair) {
   std::mt19937 random(29);
   for (int trial = 0; trial < 200; ++trial) {
