@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "contact/coulomb_friction.hpp"
@@ -33,16 +34,6 @@ struct PairForces {
 inline TriangleCorners corners_of(const NodeView& nodes, const std::array<std::int32_t, 3>& corner_nodes) {
   return {Point{nodes.x[corner_nodes[0]], nodes.y[corner_nodes[0]]}, Point{nodes.x[corner_nodes[1]], nodes.y[corner_nodes[1]]},
           Point{nodes.x[corner_nodes[2]], nodes.y[corner_nodes[2]]}};
-}
-
-/// True when the bounding boxes of two triangles do not overlap (touching counts as apart): most
-/// candidate pairs of a buffered list are rejected here, before the separating-axis test.
-inline bool boxes_apart(const TriangleCorners& a, const TriangleCorners& b) {
-  const double a_min_x = std::min({a[0].x, a[1].x, a[2].x}), a_max_x = std::max({a[0].x, a[1].x, a[2].x});
-  const double b_min_x = std::min({b[0].x, b[1].x, b[2].x}), b_max_x = std::max({b[0].x, b[1].x, b[2].x});
-  const double a_min_y = std::min({a[0].y, a[1].y, a[2].y}), a_max_y = std::max({a[0].y, a[1].y, a[2].y});
-  const double b_min_y = std::min({b[0].y, b[1].y, b[2].y}), b_max_y = std::max({b[0].y, b[1].y, b[2].y});
-  return a_max_x <= b_min_x || b_max_x <= a_min_x || a_max_y <= b_min_y || b_max_y <= a_min_y;
 }
 
 /// Pair count below which the loop runs on one thread.
@@ -138,14 +129,47 @@ void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes,
                     const std::array<std::int32_t, 3>* __restrict corners, const LawConstants& law,
                     double* __restrict history, double* __restrict energy_offsets, PairStart* __restrict starts,
                     Consume&& consume) {
+  // The pairs' corners relative to A's first corner, one array per coordinate, so that the
+  // separating-axis test runs lane_count pairs at a time without a branch.
+  constexpr std::size_t padded = (chunk_pairs + lane_count - 1) / lane_count * lane_count;
+  alignas(64) std::array<std::array<double, padded>, 14> coordinate;  // a0x a0y a1x … b2y, origin x, y
+  const auto count = static_cast<std::size_t>(end - begin);
+  for (std::size_t i = 0; i < padded; ++i) {
+    // Lanes past the end repeat the chunk's first pair.
+    const std::int64_t p = begin + static_cast<std::int64_t>(i < count ? i : 0);
+    const auto& a_nodes = corners[pair_ids[p][0]];
+    const auto& b_nodes = corners[pair_ids[p][1]];
+    const double origin_x = nodes.x[a_nodes[0]], origin_y = nodes.y[a_nodes[0]];
+    for (int k = 0; k < 3; ++k) {
+      coordinate[2 * k][i] = nodes.x[a_nodes[k]] - origin_x;
+      coordinate[2 * k + 1][i] = nodes.y[a_nodes[k]] - origin_y;
+      coordinate[6 + 2 * k][i] = nodes.x[b_nodes[k]] - origin_x;
+      coordinate[7 + 2 * k][i] = nodes.y[b_nodes[k]] - origin_y;
+    }
+    coordinate[12][i] = origin_x;
+    coordinate[13][i] = origin_y;
+  }
   std::array<TouchingPair, chunk_pairs> touching;
   std::array<PairContact, chunk_pairs> contacts;
   std::array<std::int32_t, chunk_pairs> touching_index;
   std::size_t touching_count = 0;
-  for (std::int64_t p = begin; p < end; ++p) {
-    const TriangleCorners a = corners_of(nodes, corners[pair_ids[p][0]]), b = corners_of(nodes, corners[pair_ids[p][1]]);
-    if (boxes_apart(a, b) || !prepare_pair(a, b, touching[touching_count])) continue;
-    touching_index[touching_count++] = static_cast<std::int32_t>(p - begin);
+  for (std::size_t first = 0; first < count; first += lane_count) {
+    std::array<Lanes, 12> lanes;
+    for (int c = 0; c < 12; ++c) std::memcpy(&lanes[c], &coordinate[c][first], sizeof(Lanes));
+    const Corners<Lanes> a{Vector2<Lanes>{lanes[0], lanes[1]}, {lanes[2], lanes[3]}, {lanes[4], lanes[5]}};
+    const Corners<Lanes> b{Vector2<Lanes>{lanes[6], lanes[7]}, {lanes[8], lanes[9]}, {lanes[10], lanes[11]}};
+    const Mask<Lanes> touch = may_touch(a, b);
+    for (int lane = 0; lane < lane_count && first + lane < count; ++lane) {
+      if (!touch[lane]) continue;
+      const std::size_t i = first + static_cast<std::size_t>(lane);
+      TouchingPair& pair = touching[touching_count];
+      for (int k = 0; k < 3; ++k) {
+        pair.a[k] = {coordinate[2 * k][i], coordinate[2 * k + 1][i]};
+        pair.b[k] = {coordinate[6 + 2 * k][i], coordinate[7 + 2 * k][i]};
+      }
+      pair.origin = {coordinate[12][i], coordinate[13][i]};
+      touching_index[touching_count++] = static_cast<std::int32_t>(i);
+    }
   }
   touching_contacts(std::span(touching.data(), touching_count), law.penalty, std::span(contacts.data(), touching_count));
   const PairContact apart{};

@@ -332,14 +332,24 @@ struct TouchingPair {
   Point origin;
 };
 
+/// Where a pair of triangles (corners relative to a common origin) may touch: both areas
+/// positive and no edge line of either separating them (touching counts as separated); the same
+/// test as prepare_pair, for a batch.
+template <typename Real>
+inline Mask<Real> may_touch(const Corners<Real>& a, const Corners<Real>& b) {
+  Mask<Real> touch = (twice_signed_area(a) > 0.0) & (twice_signed_area(b) > 0.0);
+  for (const auto& sides : {edge_sides(b, a), edge_sides(a, b)})
+    for (int k = 0; k < 3; ++k) touch = touch & (!((sides[0][k] <= 0.0) & (sides[1][k] <= 0.0) & (sides[2][k] <= 0.0)));
+  return touch;
+}
+
 /// Shifts a pair and tests it: false when it cannot touch (a triangle of non-positive area, or
 /// an edge line separates them; touching counts as separated).
 inline bool prepare_pair(const TriangleCorners& a_absolute, const TriangleCorners& b_absolute, TouchingPair& pair) {
   pair.origin = a_absolute[0];
   pair.a = shifted(a_absolute, pair.origin);
   pair.b = shifted(b_absolute, pair.origin);
-  if (!(twice_signed_area(pair.a) > 0.0) || !(twice_signed_area(pair.b) > 0.0)) return false;
-  return !triangles_separated(pair.a, pair.b);
+  return may_touch(pair.a, pair.b);
 }
 
 /// The contact of a prepared pair, or of a batch of them, one per lane.
