@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace brisance::contact {
 namespace {
@@ -45,7 +46,9 @@ void counting_sort(const std::vector<std::int32_t>& input, const std::vector<std
 
 void CellGrid::find_pairs(std::span<const double> x, std::span<const double> y,
                           std::span<const std::array<std::int32_t, 3>> triangles, double buffer,
-                          std::vector<TrianglePair>& pairs) {
+                          std::vector<TrianglePair>& pairs, std::span<const std::uint8_t> active) {
+  if (!active.empty() && active.size() != triangles.size())
+    throw std::invalid_argument("CellGrid::find_pairs: one active flag per triangle");
   pairs.clear();
   box_tests_ = 0;
   const std::size_t count = triangles.size();
@@ -68,7 +71,7 @@ void CellGrid::find_pairs(std::span<const double> x, std::span<const double> y,
       order_.push_back(static_cast<std::int32_t>(t));
   if (order_.size() < 2) return;
   bin_triangles(count);
-  sweep(pairs);
+  sweep(pairs, active);
   sort_pairs(count, pairs);
 }
 
@@ -111,9 +114,11 @@ void CellGrid::bin_triangles(std::size_t count) {
   counting_sort(by_column_, row_, rows_, row_start_, order_);
 }
 
-void CellGrid::sweep(std::vector<TrianglePair>& pairs) {
+void CellGrid::sweep(std::vector<TrianglePair>& pairs, std::span<const std::uint8_t> active) {
   std::int64_t tests = 0;
+  const bool all_active = active.empty();
   auto test = [&](std::int32_t a, std::int32_t b) {
+    if (!all_active && !(active[a] | active[b])) return;
     ++tests;
     if (max_x_[a] >= min_x_[b] && max_x_[b] >= min_x_[a] && max_y_[a] >= min_y_[b] && max_y_[b] >= min_y_[a])
       pairs.push_back({std::min(a, b), std::max(a, b)});
@@ -157,13 +162,13 @@ void CellGrid::sort_pairs(std::size_t triangle_count, std::vector<TrianglePair>&
 
 std::vector<TrianglePair> brute_force_pairs(std::span<const double> x, std::span<const double> y,
                                             std::span<const std::array<std::int32_t, 3>> triangles,
-                                            double buffer) {
+                                            double buffer, std::span<const std::uint8_t> active) {
   std::vector<Box> boxes(triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) boxes[t] = inflated_box(x, y, triangles[t], 0.5 * buffer);
   std::vector<TrianglePair> pairs;
   for (std::size_t i = 0; i < boxes.size(); ++i)
     for (std::size_t j = i + 1; j < boxes.size(); ++j)
-      if (boxes[i].max_x >= boxes[j].min_x && boxes[j].max_x >= boxes[i].min_x && boxes[i].max_y >= boxes[j].min_y &&
+      if ((active.empty() || active[i] || active[j]) && boxes[i].max_x >= boxes[j].min_x && boxes[j].max_x >= boxes[i].min_x && boxes[i].max_y >= boxes[j].min_y &&
           boxes[j].max_y >= boxes[i].min_y)
         pairs.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)});
   return pairs;

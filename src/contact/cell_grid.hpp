@@ -26,10 +26,12 @@ public:
   /// All pairs (i < j) whose bounding boxes, inflated by buffer/2 on every side, overlap
   /// (closed boxes: touching counts), sorted by (i, j). buffer ≥ 0 [m].
   /// Coordinates x, y are indexed by the node ids in `triangles`. A triangle with a non-finite
-  /// coordinate gets no pairs.
+  /// coordinate gets no pairs. With `active` (one flag per triangle), only pairs with at least
+  /// one active triangle are returned: in FDEM, two triangles without a free face lie inside
+  /// the same intact rock, and most box overlaps are between such neighbours.
   void find_pairs(std::span<const double> x, std::span<const double> y,
                   std::span<const std::array<std::int32_t, 3>> triangles, double buffer,
-                  std::vector<TrianglePair>& pairs);
+                  std::vector<TrianglePair>& pairs, std::span<const std::uint8_t> active = {});
 
   double cell_size() const { return cell_size_; }    ///< edge of a cell in the last search [m]
   std::int64_t columns() const { return columns_; }  ///< grid columns in the last search
@@ -39,7 +41,7 @@ public:
 
 private:
   void bin_triangles(std::size_t count);
-  void sweep(std::vector<TrianglePair>& pairs);
+  void sweep(std::vector<TrianglePair>& pairs, std::span<const std::uint8_t> active);
   void sort_pairs(std::size_t triangle_count, std::vector<TrianglePair>& pairs);
 
   std::vector<double> min_x_, max_x_, min_y_, max_y_;  // inflated boxes
@@ -55,6 +57,6 @@ private:
 /// Reference O(N²) search with the same definition as CellGrid::find_pairs (test oracle).
 std::vector<TrianglePair> brute_force_pairs(std::span<const double> x, std::span<const double> y,
                                             std::span<const std::array<std::int32_t, 3>> triangles,
-                                            double buffer);
+                                            double buffer, std::span<const std::uint8_t> active = {});
 
 }  // namespace brisance::contact

@@ -32,9 +32,10 @@ bool ContactSearch::needs_search(std::span<const double> x, std::span<const doub
 }
 
 bool ContactSearch::update(std::span<const double> x, std::span<const double> y,
-                           std::span<const std::array<std::int32_t, 3>> triangles) {
+                           std::span<const std::array<std::int32_t, 3>> triangles,
+                           std::span<const std::uint8_t> active) {
   if (!needs_search(x, y, triangles.size())) return false;
-  grid_.find_pairs(x, y, triangles, buffer_, found_);
+  grid_.find_pairs(x, y, triangles, buffer_, found_, active);
   if (excluded_) std::erase_if(found_, [&](const TrianglePair& pair) { return excluded_(pair[0], pair[1]); });
   const std::uint64_t generation = list_.generation;
   std::swap(previous_, list_);

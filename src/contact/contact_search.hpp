@@ -54,9 +54,10 @@ public:
 
   /// Re-runs the search if this is the first call, the triangle or node count changed,
   /// invalidate() was called, or some node moved more than buffer/2 along x or y since the
-  /// last search. Returns true when it searched.
+  /// last search. Returns true when it searched. With `active`, the search keeps only pairs with
+  /// an active triangle (CellGrid::find_pairs); the flags may change between searches.
   bool update(std::span<const double> x, std::span<const double> y,
-              std::span<const std::array<std::int32_t, 3>> triangles);
+              std::span<const std::array<std::int32_t, 3>> triangles, std::span<const std::uint8_t> active = {});
 
   /// Forces a search on the next update(), e.g. after the exclusion predicate changed.
   void invalidate() { valid_ = false; }

@@ -286,7 +286,7 @@ void Solver::step() {
   bool with_contact = false;
   if (contact_search_) {
     contact_after_breaks(breaks_before);
-    contact_search_->update(nodes_.x, nodes_.y, triangles_);
+    contact_search_->update(nodes_.x, nodes_.y, triangles_, contact_active_);
     with_contact = !contact_search_->pair_list().pairs.empty();
     if (with_contact) {
       contact_forces_.accumulate(nodes_.x, nodes_.y, nodes_.vx, nodes_.vy, triangles_, contact_search_->pair_list(),

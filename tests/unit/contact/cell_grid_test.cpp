@@ -112,6 +112,22 @@ TEST(CellGrid, JointedMeshWithDuplicatedNodes) {
     grid.find_pairs(mesh.x, mesh.y, mesh.triangles, buffer, pairs);
     EXPECT_EQ(pairs, brute_force_pairs(mesh.x, mesh.y, mesh.triangles, buffer));
   }
+  // Contact-active triangles (free faces) along one crack row and the outer columns: only pairs
+  // with an active triangle are returned, exactly those of the brute-force search.
+  std::vector<std::uint8_t> active(mesh.triangles.size(), 0);
+  for (std::size_t t = 0; t < active.size(); ++t) {
+    const std::size_t row = t / 60, column = t % 60 / 2;
+    active[t] = row == 7 || column == 0 || column == 29;
+  }
+  for (const double buffer : {0.0, 0.1 * side}) {
+    grid.find_pairs(mesh.x, mesh.y, mesh.triangles, buffer, pairs, active);
+    const auto expected = brute_force_pairs(mesh.x, mesh.y, mesh.triangles, buffer, active);
+    EXPECT_EQ(pairs, expected);
+    EXPECT_LT(expected.size(), brute_force_pairs(mesh.x, mesh.y, mesh.triangles, buffer).size() / 2);
+    for (const auto& [a, b] : expected) EXPECT_TRUE(active[a] || active[b]);
+  }
+  EXPECT_THROW(grid.find_pairs(mesh.x, mesh.y, mesh.triangles, 0.0, pairs, std::span(active.data(), 3)),
+               std::invalid_argument);
 }
 
 TEST(CellGrid, NonFiniteTrianglesGetNoPairs) {
