@@ -120,10 +120,10 @@ inline PairForces pair_forces(const NodeView& nodes, const std::array<std::int32
 /// Pairs per chunk: the unit of work of a thread, and of the batched narrow phase.
 constexpr std::int64_t chunk_pairs = 256;
 
-/// Evaluates the pairs [begin, end), at most chunk_pairs of them, and hands each pair's forces,
-/// in order, to consume(p, a_nodes, b_nodes, forces). The narrow phase runs batched: the pairs
-/// whose triangles touch (bounding boxes, then the separating-axis test) are gathered first and
-/// evaluated lane_count at a time (touching_contacts); the others get no contact.
+/// Evaluates the pairs [begin, end), at most chunk_pairs of them, and hands the forces of each
+/// pair that touches, in order, to consume(p, a_nodes, b_nodes, forces); the others have none.
+/// The narrow phase runs batched: the separating-axis test picks the pairs whose triangles
+/// touch, lane_count at a time, and touching_contacts evaluates those, lane_count at a time.
 template <typename Consume>
 void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes, const TrianglePair* __restrict pair_ids,
                     const std::array<std::int32_t, 3>* __restrict corners, const LawConstants& law,
@@ -159,8 +159,9 @@ void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes,
     const Corners<Lanes> a{Vector2<Lanes>{lanes[0], lanes[1]}, {lanes[2], lanes[3]}, {lanes[4], lanes[5]}};
     const Corners<Lanes> b{Vector2<Lanes>{lanes[6], lanes[7]}, {lanes[8], lanes[9]}, {lanes[10], lanes[11]}};
     const Mask<Lanes> touch = may_touch(a, b);
+    // Compaction without a branch (about half the pairs touch, unpredictably): every pair is
+    // written to the next free place, which only a touching pair then keeps.
     for (int lane = 0; lane < lane_count && first + lane < count; ++lane) {
-      if (!touch[lane]) continue;
       const std::size_t i = first + static_cast<std::size_t>(lane);
       TouchingPair& pair = touching[touching_count];
       for (int k = 0; k < 3; ++k) {
@@ -168,18 +169,26 @@ void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes,
         pair.b[k] = {coordinate[6 + 2 * k][i], coordinate[7 + 2 * k][i]};
       }
       pair.origin = {coordinate[12][i], coordinate[13][i]};
-      touching_index[touching_count++] = static_cast<std::int32_t>(i);
+      touching_index[touching_count] = static_cast<std::int32_t>(i);
+      touching_count += touch[lane] != 0 ? 1 : 0;
     }
   }
   touching_contacts(std::span(touching.data(), touching_count), law.penalty, std::span(contacts.data(), touching_count));
-  const PairContact apart{};
-  std::size_t next = 0;
-  for (std::int64_t p = begin; p < end; ++p) {
-    const bool touches = next < touching_count && touching_index[next] == p - begin;
-    const PairContact& contact = touches ? contacts[next++] : apart;
+  // Pairs that do not touch: no force; the friction spring and the energy offset are released.
+  std::array<std::uint8_t, chunk_pairs> touches{};
+  for (std::size_t t = 0; t < touching_count; ++t) touches[static_cast<std::size_t>(touching_index[t])] = 1;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::int64_t p = begin + static_cast<std::int64_t>(i);
+    const bool keep = touches[i] != 0;
+    history[p] = keep ? history[p] : 0.0;
+    energy_offsets[p] = keep ? energy_offsets[p] : 0.0;
+    starts[p] = keep ? starts[p] : PairStart::settled;
+  }
+  for (std::size_t t = 0; t < touching_count; ++t) {
+    const std::int64_t p = begin + touching_index[t];
     const auto& a_nodes = corners[pair_ids[p][0]];
     const auto& b_nodes = corners[pair_ids[p][1]];
-    consume(p, a_nodes, b_nodes, pair_forces(nodes, a_nodes, b_nodes, law, contact, history[p], energy_offsets[p], starts[p]));
+    consume(p, a_nodes, b_nodes, pair_forces(nodes, a_nodes, b_nodes, law, contacts[t], history[p], energy_offsets[p], starts[p]));
   }
 }
 
@@ -254,7 +263,10 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
 #pragma omp parallel for if (parallel) schedule(dynamic) \
     reduction(+ : normal_energy, tangential_energy, dissipated, handed_over, active)
     for (std::int64_t chunk = 0; chunk < chunk_count; ++chunk) {
-      evaluate_chunk(chunk * chunk_pairs, std::min(pair_count, (chunk + 1) * chunk_pairs), nodes, pair_ids, corners, law,
+      const std::int64_t begin = chunk * chunk_pairs, end = std::min(pair_count, begin + chunk_pairs);
+      std::fill(slot_x + 6 * begin, slot_x + 6 * end, 0.0);  // pairs that do not touch keep zero
+      std::fill(slot_y + 6 * begin, slot_y + 6 * end, 0.0);
+      evaluate_chunk(begin, end, nodes, pair_ids, corners, law,
                      history, energy_offsets, starts, [&](std::int64_t p, const auto&, const auto&, const PairForces& forces) {
                        for (int k = 0; k < 3; ++k) {
                          slot_x[6 * p + k] = forces.on_a[k].x;
