@@ -8,8 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "contact/coulomb_friction.hpp"
-#include "contact/potential_contact.hpp"
+#include "contact/pair_forces.hpp"
 
 namespace brisance::contact {
 namespace {
@@ -22,108 +21,18 @@ struct NodeView {
   const double* __restrict vy;
 };
 
-/// Forces on the six corners of one pair and its energy terms.
-struct PairForces {
-  std::array<Point, 3> on_a{}, on_b{};
-  double normal_energy = 0.0, tangential_energy = 0.0, dissipated = 0.0;
-  double handed_over = 0.0;  ///< W at the first evaluation of a handover pair
-  bool active = false;
-};
-
-/// A triangle's corners from the node arrays.
-inline TriangleCorners corners_of(const NodeView& nodes, const std::array<std::int32_t, 3>& corner_nodes) {
-  return {Point{nodes.x[corner_nodes[0]], nodes.y[corner_nodes[0]]}, Point{nodes.x[corner_nodes[1]], nodes.y[corner_nodes[1]]},
-          Point{nodes.x[corner_nodes[2]], nodes.y[corner_nodes[2]]}};
-}
+using PairForces = BasicPairForces<double>;
 
 /// Pair count below which the loop runs on one thread.
 constexpr std::int64_t minimum_parallel_pairs = 4096;
-
-/// Law constants hoisted out of the loop.
-struct LawConstants {
-  double penalty, friction_coefficient, tangential_stiffness, time_step;
-};
-
-/// The pair potential U(W) for an energy offset W₀ ≥ 0, and its slope dU/dW: U = W when W₀ = 0;
-/// otherwise 0 up to W₀, then a soft start (W − W₀)²/(2W₀) up to 2W₀, then W − 3W₀/2. U and the
-/// force U′(W) ∇W are continuous, so a pair that starts overlapping neither releases its energy
-/// nor gets a sudden preloaded force (which would chatter, and gain energy, in an explicit step).
-struct OffsetPotential {
-  double energy;  ///< U [J/m]
-  double slope;   ///< dU/dW
-};
-
-inline OffsetPotential offset_potential(double energy, double offset) {
-  if (!(offset > 0.0)) return {energy, 1.0};
-  const double excess = energy - offset;
-  if (excess <= 0.0) return {0.0, 0.0};
-  if (excess < offset) return {0.5 * excess * excess / offset, excess / offset};
-  return {excess - 0.5 * offset, 1.0};
-}
-
-/// One pair's forces from its potential contact `contact` (zero when the triangles do not touch):
-/// the energy offset, then friction at the overlap centroid P along the tangent of the total
-/// normal force. The friction force acts on A at P and, reversed, on B at the same P,
-/// distributed by each triangle's shape functions: momentum and angular momentum balance.
-inline PairForces pair_forces(const NodeView& nodes, const std::array<std::int32_t, 3>& a_nodes,
-                              const std::array<std::int32_t, 3>& b_nodes, const LawConstants& law,
-                              const PairContact& contact, double& tangential_force, double& energy_offset,
-                              PairStart& start) {
-  PairForces out;
-  // The energy offset W₀ (see ContactPairList): set at the first evaluation, cleared once apart.
-  if (start != PairStart::settled) {
-    if (start == PairStart::handover) out.handed_over = contact.energy;
-    energy_offset = start == PairStart::fresh ? contact.energy : 0.0;
-    start = PairStart::settled;
-  }
-  if (!contact.active) energy_offset = 0.0;
-  const OffsetPotential potential = offset_potential(contact.energy, energy_offset);
-  if (!contact.active || !(potential.slope > 0.0)) {
-    tangential_force = 0.0;  // separated (or within the offset): the friction spring is released
-    return out;
-  }
-  out.active = true;
-  for (int k = 0; k < 3; ++k) {
-    out.on_a[k] = potential.slope * contact.force_a[k];
-    out.on_b[k] = potential.slope * contact.force_b[k];
-  }
-  out.normal_energy = potential.energy;
-  const Point total = out.on_a[0] + out.on_a[1] + out.on_a[2];
-  const double normal_force = std::sqrt(dot(total, total));
-  if (!(law.friction_coefficient > 0.0) || !(normal_force > 0.0)) {
-    tangential_force = 0.0;
-    return out;
-  }
-  const Point normal = (1.0 / normal_force) * total;  // pushes A away from B
-  const Point tangent{-normal.y, normal.x};
-  const TriangleCorners a = corners_of(nodes, a_nodes), b = corners_of(nodes, b_nodes);
-  const std::array<double, 3> weight_a = barycentric(a, contact.overlap_centroid);
-  const std::array<double, 3> weight_b = barycentric(b, contact.overlap_centroid);
-  Point relative{};
-  for (int k = 0; k < 3; ++k) {
-    relative += weight_a[k] * Point{nodes.vx[a_nodes[k]], nodes.vy[a_nodes[k]]};
-    relative -= weight_b[k] * Point{nodes.vx[b_nodes[k]], nodes.vy[b_nodes[k]]};
-  }
-  const TangentialUpdate update = coulomb_return_mapping(tangential_force, dot(relative, tangent) * law.time_step,
-                                                         normal_force, law.friction_coefficient,
-                                                         law.tangential_stiffness);
-  tangential_force = update.force;
-  out.tangential_energy = update.elastic_energy;
-  out.dissipated = update.dissipated;
-  for (int k = 0; k < 3; ++k) {
-    out.on_a[k] += (update.force * weight_a[k]) * tangent;
-    out.on_b[k] -= (update.force * weight_b[k]) * tangent;
-  }
-  return out;
-}
 
 /// Pairs per chunk: the unit of work of a thread, and of the batched narrow phase.
 constexpr std::int64_t chunk_pairs = 256;
 
 /// Evaluates the pairs [begin, end), at most chunk_pairs of them, and hands the forces of each
 /// pair that touches, in order, to consume(p, a_nodes, b_nodes, forces); the others have none.
-/// The narrow phase runs batched: the separating-axis test picks the pairs whose triangles
-/// touch, lane_count at a time, and touching_contacts evaluates those, lane_count at a time.
+/// All of it runs lane_count pairs at a time: the separating-axis test picks the pairs whose
+/// triangles touch, and the potential contact and friction are evaluated for those.
 template <typename Consume>
 void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes, const TrianglePair* __restrict pair_ids,
                     const std::array<std::int32_t, 3>* __restrict corners, const LawConstants& law,
@@ -149,9 +58,8 @@ void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes,
     coordinate[12][i] = origin_x;
     coordinate[13][i] = origin_y;
   }
-  std::array<TouchingPair, chunk_pairs> touching;
-  std::array<PairContact, chunk_pairs> contacts;
-  std::array<std::int32_t, chunk_pairs> touching_index;
+  std::array<std::int32_t, chunk_pairs> touching;  // positions in the chunk
+  std::array<std::uint8_t, chunk_pairs> touches{};
   std::size_t touching_count = 0;
   for (std::size_t first = 0; first < count; first += lane_count) {
     std::array<Lanes, 12> lanes;
@@ -163,20 +71,12 @@ void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes,
     // written to the next free place, which only a touching pair then keeps.
     for (int lane = 0; lane < lane_count && first + lane < count; ++lane) {
       const std::size_t i = first + static_cast<std::size_t>(lane);
-      TouchingPair& pair = touching[touching_count];
-      for (int k = 0; k < 3; ++k) {
-        pair.a[k] = {coordinate[2 * k][i], coordinate[2 * k + 1][i]};
-        pair.b[k] = {coordinate[6 + 2 * k][i], coordinate[7 + 2 * k][i]};
-      }
-      pair.origin = {coordinate[12][i], coordinate[13][i]};
-      touching_index[touching_count] = static_cast<std::int32_t>(i);
-      touching_count += touch[lane] != 0 ? 1 : 0;
+      touching[touching_count] = static_cast<std::int32_t>(i);
+      touches[i] = touch[lane] != 0 ? 1 : 0;
+      touching_count += touches[i];
     }
   }
-  touching_contacts(std::span(touching.data(), touching_count), law.penalty, std::span(contacts.data(), touching_count));
   // Pairs that do not touch: no force; the friction spring and the energy offset are released.
-  std::array<std::uint8_t, chunk_pairs> touches{};
-  for (std::size_t t = 0; t < touching_count; ++t) touches[static_cast<std::size_t>(touching_index[t])] = 1;
   for (std::size_t i = 0; i < count; ++i) {
     const std::int64_t p = begin + static_cast<std::int64_t>(i);
     const bool keep = touches[i] != 0;
@@ -184,11 +84,47 @@ void evaluate_chunk(std::int64_t begin, std::int64_t end, const NodeView& nodes,
     energy_offsets[p] = keep ? energy_offsets[p] : 0.0;
     starts[p] = keep ? starts[p] : PairStart::settled;
   }
-  for (std::size_t t = 0; t < touching_count; ++t) {
-    const std::int64_t p = begin + touching_index[t];
-    const auto& a_nodes = corners[pair_ids[p][0]];
-    const auto& b_nodes = corners[pair_ids[p][1]];
-    consume(p, a_nodes, b_nodes, pair_forces(nodes, a_nodes, b_nodes, law, contacts[t], history[p], energy_offsets[p], starts[p]));
+  for (std::size_t first = 0; first < touching_count; first += lane_count) {
+    // Lanes past the end repeat the batch's first pair; their results are dropped.
+    Corners<Lanes> a, b;
+    Vector2<Lanes> origin;
+    std::array<Vector2<Lanes>, 3> velocity_a, velocity_b;
+    PairHistory<Lanes> state;
+    for (int lane = 0; lane < lane_count; ++lane) {
+      const std::size_t i = static_cast<std::size_t>(touching[first + lane < touching_count ? first + lane : first]);
+      const std::int64_t p = begin + static_cast<std::int64_t>(i);
+      const auto& a_nodes = corners[pair_ids[p][0]];
+      const auto& b_nodes = corners[pair_ids[p][1]];
+      for (int k = 0; k < 3; ++k) {
+        a[k].x[lane] = coordinate[2 * k][i], a[k].y[lane] = coordinate[2 * k + 1][i];
+        b[k].x[lane] = coordinate[6 + 2 * k][i], b[k].y[lane] = coordinate[7 + 2 * k][i];
+        velocity_a[k].x[lane] = nodes.vx[a_nodes[k]], velocity_a[k].y[lane] = nodes.vy[a_nodes[k]];
+        velocity_b[k].x[lane] = nodes.vx[b_nodes[k]], velocity_b[k].y[lane] = nodes.vy[b_nodes[k]];
+      }
+      origin.x[lane] = coordinate[12][i], origin.y[lane] = coordinate[13][i];
+      state.tangential_force[lane] = history[p];
+      state.energy_offset[lane] = energy_offsets[p];
+      state.start[lane] = static_cast<double>(starts[p]);
+    }
+    const BasicPairContact<Lanes> contact = prepared_contact(a, b, origin, law.penalty);
+    const BasicPairForces<Lanes> forces = pair_forces(contact, a, b, origin, velocity_a, velocity_b, law, state);
+    for (int lane = 0; lane < lane_count && first + lane < touching_count; ++lane) {
+      const std::int64_t p = begin + touching[first + lane];
+      history[p] = state.tangential_force[lane];
+      energy_offsets[p] = state.energy_offset[lane];
+      starts[p] = PairStart::settled;
+      PairForces one;
+      for (int k = 0; k < 3; ++k) {
+        one.on_a[k] = {forces.on_a[k].x[lane], forces.on_a[k].y[lane]};
+        one.on_b[k] = {forces.on_b[k].x[lane], forces.on_b[k].y[lane]};
+      }
+      one.normal_energy = forces.normal_energy[lane];
+      one.tangential_energy = forces.tangential_energy[lane];
+      one.dissipated = forces.dissipated[lane];
+      one.handed_over = forces.handed_over[lane];
+      one.active = forces.active[lane] != 0;
+      consume(p, corners[pair_ids[p][0]], corners[pair_ids[p][1]], one);
+    }
   }
 }
 

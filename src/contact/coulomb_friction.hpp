@@ -9,31 +9,33 @@
 /// The stick phase is what lets a block rest on a slope of angle α < φ_r (a purely viscous
 /// regularisation would creep). The plastic slip (|F*| − μ F_n)/k_t dissipates μ F_n per metre
 /// of slip; the spring stores F_t²/(2 k_t).
-#include <cmath>
+#include "contact/lanes.hpp"
 
 namespace brisance::contact {
 
-/// Result of one friction update of a pair.
-struct TangentialUpdate {
-  double force = 0.0;           ///< new F_t on the first triangle along t [N/m]
-  double dissipated = 0.0;      ///< frictional work of this step, μ F_n × plastic slip [J/m]
-  double elastic_energy = 0.0;  ///< F_t²/(2 k_t) after the update [J/m]
+/// Result of one friction update of a pair (or of a batch, one per lane: see contact/lanes.hpp).
+template <typename Real>
+struct BasicTangentialUpdate {
+  Real force{};           ///< new F_t on the first triangle along t [N/m]
+  Real dissipated{};      ///< frictional work of this step, μ F_n × plastic slip [J/m]
+  Real elastic_energy{};  ///< F_t²/(2 k_t) after the update [J/m]
 };
+using TangentialUpdate = BasicTangentialUpdate<double>;
 
 /// Return mapping of the elastic–Coulomb tangential law. slip_increment Δs [m],
 /// normal_force F_n ≥ 0 [N/m], friction_coefficient μ = tan φ_r [-], tangential_stiffness
 /// k_t > 0 [N/m per m, i.e. Pa].
-inline TangentialUpdate coulomb_return_mapping(double previous_force, double slip_increment, double normal_force,
-                                               double friction_coefficient, double tangential_stiffness) {
-  TangentialUpdate update;
-  const double trial = previous_force - tangential_stiffness * slip_increment;
-  const double limit = friction_coefficient * normal_force;
-  if (std::abs(trial) <= limit) {
-    update.force = trial;
-  } else {
-    update.force = std::copysign(limit, trial);
-    update.dissipated = limit * (std::abs(trial) - limit) / tangential_stiffness;
-  }
+template <typename Real>
+inline BasicTangentialUpdate<Real> coulomb_return_mapping(Real previous_force, Real slip_increment, Real normal_force,
+                                                          double friction_coefficient, double tangential_stiffness) {
+  BasicTangentialUpdate<Real> update;
+  const Real trial = previous_force - tangential_stiffness * slip_increment;
+  const Real limit = friction_coefficient * normal_force;
+  const Real size = magnitude(trial);
+  const Mask<Real> sticks = size <= limit;
+  // Sliding: |F*| > μ F_n ≥ 0, so F* is not zero and its sign is that of the comparison.
+  update.force = sticks ? trial : (trial < 0.0 ? -limit : limit);
+  update.dissipated = sticks ? Real{} : limit * (size - limit) / tangential_stiffness;
   update.elastic_energy = 0.5 * update.force * update.force / tangential_stiffness;
   return update;
 }

@@ -73,10 +73,11 @@ struct BasicAreaMoment {
 using AreaMoment = BasicAreaMoment<double>;
 
 /// Barycentric coordinates (λ₀, λ₁, λ₂) of point P in a triangle, Σλ = 1 (linear shape functions).
-inline std::array<double, 3> barycentric(const TriangleCorners& corners, Point point) {
-  const double inverse = 1.0 / twice_signed_area(corners);
-  const double l1 = cross(point - corners[0], corners[2] - corners[0]) * inverse;
-  const double l2 = cross(corners[1] - corners[0], point - corners[0]) * inverse;
+template <typename Real>
+inline std::array<Real, 3> barycentric(const Corners<Real>& corners, Vector2<Real> point) {
+  const Real inverse = 1.0 / twice_signed_area(corners);
+  const Real l1 = cross(point - corners[0], corners[2] - corners[0]) * inverse;
+  const Real l2 = cross(corners[1] - corners[0], point - corners[0]) * inverse;
   return {1.0 - l1 - l2, l1, l2};
 }
 

@@ -8,6 +8,8 @@
 /// A comparison gives a Mask<Real>: bool for double, a vector of all-ones/all-zeros integers
 /// for Lanes. `mask ? a : b`, `&`, `|` and `!` work on both.
 
+#include <cmath>
+
 namespace brisance::contact {
 
 #if defined(__AVX512F__)
@@ -35,6 +37,20 @@ constexpr Mask<Real> no_lanes() {
 template <typename Real>
 constexpr Real broadcast(double v) {
   return Real{} + v;
+}
+
+/// |v|, lane by lane.
+template <typename Real>
+constexpr Real magnitude(Real v) {
+  return v < 0.0 ? -v : v;
+}
+
+/// √v, lane by lane.
+inline double square_root(double v) { return std::sqrt(v); }
+inline Lanes square_root(Lanes v) {
+  Lanes root;
+  for (int lane = 0; lane < lane_count; ++lane) root[lane] = std::sqrt(v[lane]);
+  return root;
 }
 
 }  // namespace brisance::contact
