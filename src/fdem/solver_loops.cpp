@@ -147,8 +147,15 @@ double joint_fast_pass(const JointArrays& a, const fracture::CohesiveConstants& 
     double energy;
     const bool elastic = fracture::elastic_joint_forces(x, y, nodes[j], inverse_length[j], uniform ? first : strength[j],
                                                         constants, slot_fx + j, slot_fy + j, stride, energy);
-    const bool fast = elastic & !(damaged[j] | broken[j]);
-    slow[j] = !fast;
+    // A broken joint carries nothing: its forces are zeroed here, in the vector loop, so that the
+    // slow pass sees only the joints that need the full law.
+    const bool carries = broken[j] == 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      slot_fx[k * stride + j] = carries ? slot_fx[k * stride + j] : 0.0;
+      slot_fy[k * stride + j] = carries ? slot_fy[k * stride + j] : 0.0;
+    }
+    const bool fast = elastic & !damaged[j] & carries;
+    slow[j] = !fast & carries;
     stored += fast ? energy : 0.0;
   }
   return stored;
@@ -186,18 +193,14 @@ double Solver::joint_loop(std::int64_t step, double time) {
     const std::int64_t begin = joint_count * thread / threads, end = joint_count * (thread + 1) / threads;
     stored += uniform_joint_strength_ ? joint_fast_pass<true>(arrays, constants, begin, end)
                                       : joint_fast_pass<false>(arrays, constants, begin, end);
-    // The flagged joints (memchr skips the long runs of fast ones): broken joints carry nothing;
-    // the others need the full law.
+    // The flagged joints, which need the full law (memchr skips the long runs of fast ones).
+    // Relaxation keeps the fast pass's elastic forces: no damage.
     std::vector<std::int32_t>& mine = thread_slow[static_cast<std::size_t>(thread)];
-    for (std::int64_t j = begin; j < end; ++j) {
+    for (std::int64_t j = begin; j < end && !relaxing_; ++j) {
       const void* next = std::memchr(slow + j, 1, static_cast<std::size_t>(end - j));
       if (!next) break;
       j = static_cast<const std::uint8_t*>(next) - slow;
-      if (broken[j]) {
-        for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = slot_fy[k * stride + j] = 0.0;
-      } else if (!relaxing_) {  // relaxation keeps the fast pass's elastic forces: no damage
-        mine.push_back(static_cast<std::int32_t>(j));
-      }
+      mine.push_back(static_cast<std::int32_t>(j));
     }
     // Slow pass over all threads' flagged joints in round-robin chunks: damaged joints cluster in
     // space, and so in index, which would leave one thread with all of them. Static chunks keep
