@@ -36,7 +36,9 @@
 ///
 /// The kernel evaluates a batch of pairs side by side, one per lane (touching_contacts; see
 /// contact/lanes.hpp), so data-dependent branches are written as selects (`mask ? a : b`) and
-/// masked sums. Its functions are templates on the coordinate type: the test oracle
+/// masked sums, and its loops over corners, edges and regions are unrolled (`GCC unroll`): with
+/// constant indices the per-edge and per-region values stay in registers. Its functions are
+/// templates on the coordinate type: the test oracle
 /// (tests/unit/contact/polygon_contact_reference.hpp) shares the region terms for one pair.
 #include <algorithm>
 #include <span>
@@ -103,8 +105,9 @@ struct RegionSums {
     const Vector2<Real> from = p - origin[k], to = q - origin[k];
     const Real twice = cross(from, to);
     region[k].area += valid ? 0.5 * twice : Real{};
-    region[k].moment.x += valid ? (twice / 6.0) * (from.x + to.x) : Real{};
-    region[k].moment.y += valid ? (twice / 6.0) * (from.y + to.y) : Real{};
+    const Real sixth = twice * (1.0 / 6.0);  // a product: a division costs ten times more
+    region[k].moment.x += valid ? sixth * (from.x + to.x) : Real{};
+    region[k].moment.y += valid ? sixth * (from.y + to.y) : Real{};
   }
 };
 
@@ -128,6 +131,7 @@ template <typename Real>
                                                                  RegionSums<Real>& sums) {
   Real low{}, high = broadcast<Real>(1.0);
   Mask<Real> outside = no_lanes<Real>();
+#pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
     const Real f0 = start[k], f1 = end[k], root = f0 / (f0 - f1);
     outside = outside | ((f0 < 0.0) & (f1 < 0.0));
@@ -136,14 +140,25 @@ template <typename Real>
   }
   const Mask<Real> inside = (!outside) & (low < high);
 
+  // f_k − f_j = g0 + (g1 − g0) u for each pair of lines, and where it vanishes; for (j, k) the
+  // differences only change sign, exactly, and the root is the same.
+  std::array<std::array<Real, 3>, 3> difference_start, difference_end, root_of;
+  for (int k = 0; k < 3; ++k)
+    for (int j = k + 1; j < 3; ++j) {
+      difference_start[k][j] = start[k] - start[j], difference_end[k][j] = end[k] - end[j];
+      root_of[k][j] = difference_start[k][j] / (difference_start[k][j] - difference_end[k][j]);
+    }
   const Vector2<Real> edge = p1 - p0;
   Real integral_start{}, integral_end{};
+#pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
-    // The part of [low, high] where f_k − f_j = g0 + (g1 − g0) u ≤ 0 for both other lines j.
+    // The part of [low, high] where f_k − f_j ≤ 0 for both other lines j.
     Real u0 = low, u1 = high;
     Mask<Real> valid = inside;
     for (const int j : {(k + 1) % 3, (k + 2) % 3}) {
-      const Real g0 = start[k] - start[j], g1 = end[k] - end[j], root = g0 / (g0 - g1);
+      const Real g0 = k < j ? difference_start[k][j] : -difference_start[j][k];
+      const Real g1 = k < j ? difference_end[k][j] : -difference_end[j][k];
+      const Real root = k < j ? root_of[k][j] : root_of[j][k];
       const Mask<Real> above_at_start = g0 > 0.0, above_at_end = g1 > 0.0;
       const Mask<Real> tied = (g0 == 0.0) & (g1 == 0.0);
       const Mask<Real> wins_tie = k < j ? inward_slope[k] <= inward_slope[j] : inward_slope[k] < inward_slope[j];
@@ -156,7 +171,7 @@ template <typename Real>
     const Real slope = end[k] - start[k];
     const Real phi0 = start[k] + slope * u0, phi1 = start[k] + slope * u1;
     const Real middle = 0.5 * (u0 + u1), phi_middle = 0.5 * (phi0 + phi1);
-    const Real weight = (u1 - u0) / 6.0;
+    const Real weight = (u1 - u0) * (1.0 / 6.0);
     const Real moment_u = weight * (phi0 * u0 + 4.0 * phi_middle * middle + phi1 * u1);
     integral_end += valid ? moment_u : Real{};
     integral_start += valid ? weight * (phi0 + 4.0 * phi_middle + phi1) - moment_u : Real{};
@@ -237,6 +252,7 @@ inline BasicImmersionTerms<Real> immerse(const Corners<Real>& contactor, const C
   std::array<std::array<Real, 3>, 3> corner_value;
   for (int m = 0; m < 3; ++m)
     for (int k = 0; k < 3; ++k) corner_value[m][k] = 0.5 * scale * contactor_sides[m][k];
+#pragma GCC unroll 3
   for (int m = 0; m < 3; ++m) {
     const int next = (m + 1) % 3;
     const Vector2<Real> edge = contactor[next] - contactor[m];
@@ -253,7 +269,8 @@ inline BasicImmersionTerms<Real> immerse(const Corners<Real>& contactor, const C
   // T's edge k inside C bounds C ∩ S_k; the line from G to t_i bounds S_i (outwards from G) and
   // S_{i−1} (inwards). C's edge functions are linear, so at G they are the mean of the corners'.
   std::array<Real, 3> centroid_side;
-  for (int e = 0; e < 3; ++e) centroid_side[e] = (target_sides[0][e] + target_sides[1][e] + target_sides[2][e]) / 3.0;
+  for (int e = 0; e < 3; ++e) centroid_side[e] = (target_sides[0][e] + target_sides[1][e] + target_sides[2][e]) * (1.0 / 3.0);
+#pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
     const int next = (k + 1) % 3;
     Real low, high;
@@ -266,6 +283,7 @@ inline BasicImmersionTerms<Real> immerse(const Corners<Real>& contactor, const C
     sums.add(k, p, q, on_ray);
     sums.add((k + 2) % 3, q, p, on_ray);
   }
+#pragma GCC unroll 3
   for (int k = 0; k < 3; ++k) {
     const Vector2<Real> origin = sums.origin[k];
     detail::add_sub_triangle_terms(terms, k, sums.region[k], target[k] - origin, target[(k + 1) % 3] - origin, scale);
