@@ -52,61 +52,80 @@ bool ContactSearch::update(std::span<const double> x, std::span<const double> y,
 
 namespace {
 
-/// Appends a pair with its history (from `from`, index `index`) or as new.
-void append_pair(ContactPairList& to, const TrianglePair& pair, const ContactPairList* from, std::size_t index,
-                 PairStart new_start) {
-  to.pairs.push_back(pair);
-  to.tangential_force.push_back(from ? from->tangential_force[index] : 0.0);
-  to.energy_offset.push_back(from ? from->energy_offset[index] : 0.0);
-  to.start.push_back(from ? from->start[index] : new_start);
+/// A pair as one 64-bit key whose order is that of (i, j): comparisons without memcmp.
+inline std::uint64_t key(const TrianglePair& pair) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(pair[0])) << 32) | static_cast<std::uint32_t>(pair[1]);
+}
+
+/// Pair `index` of `from`, with its history, as entry `at` of `to`.
+inline void copy_pair(ContactPairList& to, std::size_t at, const ContactPairList& from, std::size_t index) {
+  to.pairs[at] = from.pairs[index];
+  to.tangential_force[at] = from.tangential_force[index];
+  to.energy_offset[at] = from.energy_offset[index];
+  to.start[at] = from.start[index];
+}
+
+/// A new pair without history as entry `at` of `to`.
+inline void new_pair(ContactPairList& to, std::size_t at, const TrianglePair& pair, PairStart start) {
+  to.pairs[at] = pair;
+  to.tangential_force[at] = 0.0;
+  to.energy_offset[at] = 0.0;
+  to.start[at] = start;
+}
+
+inline void resize(ContactPairList& list, std::size_t size) {
+  list.pairs.resize(size);
+  list.tangential_force.resize(size);
+  list.energy_offset.resize(size);
+  list.start.resize(size);
 }
 
 }  // namespace
 
 void ContactSearch::carry_history(const ContactPairList& old_list) {
   // Both lists are sorted by (i, j): one merge walk finds the pairs that persist.
-  std::vector<TrianglePair> pairs;
-  pairs.swap(list_.pairs);
-  list_.tangential_force.clear();
-  list_.energy_offset.clear();
-  list_.start.clear();
+  const std::size_t count = list_.pairs.size();
+  resize(list_, count);
+  // The first search meets the geometry as given: its overlaps are real and act at once.
+  const PairStart new_start = search_count_ == 0 ? PairStart::settled : PairStart::fresh;
   std::size_t old_index = 0;
-  for (const TrianglePair& pair : pairs) {
-    while (old_index < old_list.pairs.size() && old_list.pairs[old_index] < pair) ++old_index;
-    const bool persists = old_index < old_list.pairs.size() && old_list.pairs[old_index] == pair;
-    // The first search meets the geometry as given: its overlaps are real and act at once.
-    append_pair(list_, pair, persists ? &old_list : nullptr, old_index,
-                search_count_ == 0 ? PairStart::settled : PairStart::fresh);
+  const std::size_t old_count = old_list.pairs.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint64_t wanted = key(list_.pairs[i]);
+    while (old_index < old_count && key(old_list.pairs[old_index]) < wanted) ++old_index;
+    if (old_index < old_count && key(old_list.pairs[old_index]) == wanted)
+      copy_pair(list_, i, old_list, old_index);
+    else
+      new_pair(list_, i, list_.pairs[i], new_start);
   }
 }
 
 void ContactSearch::insert_pairs(std::span<const TrianglePair> added) {
-  std::vector<TrianglePair> sorted;
-  sorted.reserve(added.size());
+  // The few pairs not listed yet, sorted, then merged in place from the back: O(list + added
+  // log added), with no allocation once the list has grown.
+  std::vector<TrianglePair>& fresh = inserted_;
+  fresh.clear();
   for (const TrianglePair& pair : added) {
     if (pair[0] == pair[1]) continue;
     const TrianglePair ordered{std::min(pair[0], pair[1]), std::max(pair[0], pair[1])};
     if (excluded_ && excluded_(ordered[0], ordered[1])) continue;
-    sorted.push_back(ordered);
+    const auto at = std::lower_bound(list_.pairs.begin(), list_.pairs.end(), ordered,
+                                     [](const TrianglePair& a, const TrianglePair& b) { return key(a) < key(b); });
+    if (at == list_.pairs.end() || *at != ordered) fresh.push_back(ordered);
   }
-  if (sorted.empty()) return;
-  std::sort(sorted.begin(), sorted.end());
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  ContactPairList merged;
-  merged.generation = list_.generation + 1;
-  std::size_t old_index = 0, new_index = 0;
-  while (old_index < list_.pairs.size() || new_index < sorted.size()) {
-    const bool take_old =
-        new_index == sorted.size() || (old_index < list_.pairs.size() && list_.pairs[old_index] <= sorted[new_index]);
-    if (take_old) {
-      if (new_index < sorted.size() && list_.pairs[old_index] == sorted[new_index]) ++new_index;  // already listed
-      append_pair(merged, list_.pairs[old_index], &list_, old_index, PairStart::settled);
-      ++old_index;
-    } else {
-      append_pair(merged, sorted[new_index++], nullptr, 0, PairStart::handover);
-    }
+  if (fresh.empty()) return;
+  std::sort(fresh.begin(), fresh.end(), [](const TrianglePair& a, const TrianglePair& b) { return key(a) < key(b); });
+  fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+  std::size_t old_end = list_.pairs.size(), new_end = fresh.size(), out = old_end + new_end;
+  resize(list_, out);
+  while (new_end > 0) {
+    --out;
+    if (old_end > 0 && key(list_.pairs[old_end - 1]) > key(fresh[new_end - 1]))
+      copy_pair(list_, out, list_, --old_end);
+    else
+      new_pair(list_, out, fresh[--new_end], PairStart::handover);
   }
-  std::swap(list_, merged);
+  ++list_.generation;
 }
 
 }  // namespace brisance::contact

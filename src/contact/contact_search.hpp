@@ -84,6 +84,7 @@ private:
   CellGrid grid_;
   ContactPairList list_;
   std::vector<TrianglePair> found_;
+  std::vector<TrianglePair> inserted_;  ///< insert_pairs' scratch
   ContactPairList previous_;
   std::vector<double> reference_x_, reference_y_;  ///< node positions at the last search
   std::size_t reference_triangles_ = 0;
