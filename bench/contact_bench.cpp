@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Throughput of the contact narrow phase (Munjiza's potential contact, both ways, with its exact
-// gradient) in pairs per second, on the candidate pairs of a "fragmented" layout: a 100 × 100
+// gradient, batched as ContactForces runs it) in pairs per second, on the candidate pairs of a "fragmented" layout: a 100 × 100
 // grid of cells of two triangles, each owning its nodes, jittered by 2 % of the cell so that
 // neighbours overlap slightly along their shared edges and corners, as the faces of broken joints do.
 //   build/bench/brisance_bench --benchmark_filter=NarrowPhase --benchmark_repetitions=5
@@ -11,6 +11,7 @@
 
 #include "contact/contact_search.hpp"
 #include "contact/potential_contact.hpp"
+#include "narrow_phase.hpp"
 
 namespace {
 
@@ -62,8 +63,12 @@ const PairSet& fragmented_pairs() {
 
 void NarrowPhase(benchmark::State& state) {
   const PairSet& set = fragmented_pairs();
-  for (auto _ : state)
-    for (const auto& pair : set.pairs) benchmark::DoNotOptimize(potential_contact(pair[0], pair[1], 78.2e9));
+  std::vector<TouchingPair> touching;
+  std::vector<PairContact> contacts;
+  for (auto _ : state) {
+    brisance::bench::batched_narrow_phase(set.pairs, 78.2e9, touching, contacts);
+    benchmark::DoNotOptimize(contacts.data());
+  }
   state.counters["pairs"] = static_cast<double>(set.pairs.size());
   state.counters["overlapping_pairs"] = static_cast<double>(set.overlapping);
   state.counters["pairs_per_second"] =

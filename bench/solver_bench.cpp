@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "contact/potential_contact.hpp"
+#include "narrow_phase.hpp"
 #include "fdem/solver.hpp"
 #include "mesh/mesh_generator.hpp"
 
@@ -129,7 +130,9 @@ BENCHMARK(BlastDisc9kFragmented)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark:
 
 /// The contact kernel alone (Munjiza's potential both ways with its exact gradient, no friction)
 /// on the candidate pairs of the fragmented disc, as the blast left them: crack faces pressed
-/// together, corner neighbours, near misses. `time_per_overlapping_pair` is the figure to watch.
+/// together, corner neighbours, near misses. Each repetition runs the separating-axis test on
+/// every pair (prepare_pair) and the batched kernel on those that touch (touching_contacts), as
+/// ContactForces does. `time_per_overlapping_pair` is the figure to watch.
 void NarrowPhaseBlastPairs(benchmark::State& state) {
   static const std::vector<std::array<contact::TriangleCorners, 2>> pairs = [] {
     omp_set_num_threads(1);
@@ -149,11 +152,13 @@ void NarrowPhaseBlastPairs(benchmark::State& state) {
     }
     return corners;
   }();
-  const double penalty = 78.2e9;
-  std::int64_t overlapping = 0;
-  for (const auto& pair : pairs) overlapping += contact::potential_contact(pair[0], pair[1], penalty).active ? 1 : 0;
-  for (auto _ : state)
-    for (const auto& pair : pairs) benchmark::DoNotOptimize(contact::potential_contact(pair[0], pair[1], penalty));
+  std::vector<contact::TouchingPair> touching;
+  std::vector<contact::PairContact> contacts;
+  std::size_t overlapping = 0;
+  for (auto _ : state) {
+    overlapping = bench::batched_narrow_phase(pairs, 78.2e9, touching, contacts);
+    benchmark::DoNotOptimize(contacts.data());
+  }
   state.counters["pairs"] = static_cast<double>(pairs.size());
   state.counters["overlapping_pairs"] = static_cast<double>(overlapping);
   state.counters["pairs_per_second"] =
