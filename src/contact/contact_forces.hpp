@@ -2,7 +2,9 @@
 #pragma once
 /// Contact forces of a pair list, added into node force arrays once per time step: Munjiza's
 /// potential contact (contact/potential_contact.hpp) plus elastic–Coulomb friction
-/// (contact/coulomb_friction.hpp), with the contact energies for the energy balance.
+/// (contact/pair_forces.hpp), with the contact energies for the energy balance. The pairs go in
+/// chunks of 256, and within a chunk lane_count at a time (contact/lanes.hpp): the
+/// separating-axis test, then the kernel and friction for the pairs that touch.
 ///
 /// Assembly is race-free by construction, with two strategies (FDEM-NOTES: measure which):
 ///  - thread_buffers: each OpenMP thread scatters into its own zeroed copy of fx, fy, and the
@@ -11,8 +13,9 @@
 ///    gathers its slots through a node → slot table rebuilt when the pair list changes.
 /// Both give the same forces to round-off (the sums are taken in different orders), and each is
 /// deterministic for a given thread count. Measured on the fragmented blast disc (12 500 pairs,
-/// joints still breaking, so the pair list changes every step): thread_buffers 4.2 ms a step on
-/// one thread and 3.0 ms on two, pair_slots 4.9 and 4.6 ms (its serial table rebuilds).
+/// joints still breaking, so the pair list changes every step), with the earlier scalar narrow
+/// phase: thread_buffers 4.2 ms a step on one thread and 3.0 ms on two, pair_slots 4.9 and 4.6 ms
+/// (its serial table rebuilds).
 #include <array>
 #include <cstdint>
 #include <span>

@@ -351,8 +351,8 @@ struct TouchingPair {
 };
 
 /// Where a pair of triangles (corners relative to a common origin) may touch: both areas
-/// positive and no edge line of either separating them (touching counts as separated); the same
-/// test as prepare_pair, for a batch.
+/// positive and no edge line of either separating them (separating-axis theorem for convex
+/// polygons; touching counts as separated). For one pair or a batch.
 template <typename Real>
 inline Mask<Real> may_touch(const Corners<Real>& a, const Corners<Real>& b) {
   Mask<Real> touch = (twice_signed_area(a) > 0.0) & (twice_signed_area(b) > 0.0);
