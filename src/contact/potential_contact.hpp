@@ -64,7 +64,6 @@ using ImmersionTerms = BasicImmersionTerms<double>;
 /// positive when corner m lies left of (inside) edge k.
 template <typename Real>
 using BasicEdgeSides = std::array<std::array<Real, 3>, 3>;
-using EdgeSides = BasicEdgeSides<double>;
 
 template <typename Real>
 inline BasicEdgeSides<Real> edge_sides(const Corners<Real>& points, const Corners<Real>& edges) {
@@ -74,14 +73,6 @@ inline BasicEdgeSides<Real> edge_sides(const Corners<Real>& points, const Corner
     for (int m = 0; m < 3; ++m) sides[m][k] = cross(direction, points[m] - origin);
   }
   return sides;
-}
-
-/// True when some edge line of the triangle whose sides these are leaves all three points on or
-/// outside it (touching counts as separated).
-inline bool separated_by_an_edge(const EdgeSides& sides) {
-  for (int k = 0; k < 3; ++k)
-    if (sides[0][k] <= 0.0 && sides[1][k] <= 0.0 && sides[2][k] <= 0.0) return true;
-  return false;
 }
 
 namespace detail {
@@ -291,12 +282,6 @@ inline BasicImmersionTerms<Real> immerse(const Corners<Real>& contactor, const C
   }
   detail::add_area_change_terms(terms, target);
   return terms;
-}
-
-/// True when two triangles (counter-clockwise) are separated by one of their six edge lines
-/// (separating-axis theorem for convex polygons); touching counts as separated.
-inline bool triangles_separated(const TriangleCorners& a, const TriangleCorners& b) {
-  return separated_by_an_edge(edge_sides(b, a)) || separated_by_an_edge(edge_sides(a, b));
 }
 
 /// Potential contact between triangles A and B: nodal forces −∂W/∂x [N/m], the energy W [J/m],

@@ -43,7 +43,7 @@ bool overlapping(const Soup& soup, std::int32_t i, std::int32_t j) {
     a[k] = {soup.x[soup.triangles[i][k]], soup.y[soup.triangles[i][k]]};
     b[k] = {soup.x[soup.triangles[j][k]], soup.y[soup.triangles[j][k]]};
   }
-  return !triangles_separated(a, b);
+  return may_touch(a, b);
 }
 
 TEST(ContactSearch, SearchesOnlyBeyondHalfTheBuffer) {

@@ -158,7 +158,7 @@ inline PairContact polygon_potential_contact(const TriangleCorners& a_absolute, 
                                      double penalty) {
   const Point origin = a_absolute[0];
   const TriangleCorners a = shifted(a_absolute, origin), b = shifted(b_absolute, origin);
-  if (!(twice_signed_area(a) > 0.0) || !(twice_signed_area(b) > 0.0) || triangles_separated(a, b)) return {};
+  if (!may_touch(a, b)) return {};
   const SmallPolygon overlap = triangle_overlap(a, b);
   if (overlap.count < 3) return {};
   const ImmersionTerms a_in_b = polygon_immerse(a, b, overlap);
