@@ -100,7 +100,7 @@ struct ParticleRun {
     RunCheckpoint run;
     run.engine = scenario::solver_method_names[static_cast<int>(scenario::SolverMethod::bonded_particles)];
     run.loop = state;
-    run.summary = summary.json();
+    run.summary = summary.saved();
     run.energy_bytes = energy_csv.size();
     run.snapshots = snapshots.entries();
     write_checkpoint(out, run, [&](core::CheckpointWriter& writer) { model.save_state(writer); });

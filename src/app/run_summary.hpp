@@ -4,6 +4,7 @@
 /// should be warned of; and the warnings a scenario earns before it runs (`check` prints them too).
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,18 @@ inline constexpr double energy_balance_tolerance = 0.05;
 /// Output volume above which `check` warns [bytes].
 inline constexpr double output_size_warning = 2e9;
 
-/// Warnings a scenario earns before it runs: a hole whose delay is at or after end_time never fires.
+/// Warnings a scenario earns before it runs: a hole whose delay is at or after end_time never fires;
+/// a wall pulse the mesh does not resolve (pulse_resolution_warning).
 std::vector<std::string> scenario_warnings(const scenario::Scenario& scenario);
+
+/// Elements per rise length c_p t_r of seed 001's wall pulse below which its peaks are not
+/// resolved: at 13 per rise the peaks at 10 hole radii are 9 % high, at 19 and 26 per rise 3 % and
+/// 2 % (tests/verification/dynamic_cavity, DispersionTable).
+inline constexpr double minimum_elements_per_rise = 20.0;
+
+/// The warning for an FDEM gmsh mesh whose hole-wall elements do not resolve the shortest eq. 6
+/// wall pulse (fewer than minimum_elements_per_rise per c_p t_r), if any.
+std::optional<std::string> pulse_resolution_warning(const scenario::Scenario& scenario);
 
 /// The warning for a balance error `error` against the energy put in, `input` [J/m or J], if it
 /// exceeds energy_balance_tolerance.
@@ -38,6 +49,8 @@ public:
   /// Writes summary.json into `folder` with exit_status = `status` and, when given, the error
   /// message. Written to a temporary file and renamed, so a summary is never half written.
   void write(const std::filesystem::path& folder, const std::string& status, const std::string& message);
+  /// The summary so far with its warnings, as a checkpoint keeps it for restore().
+  nlohmann::json saved() const;
   /// Continues the summary of an earlier part of the run (a resumed run): its entries and warnings.
   void restore(const nlohmann::json& saved);
 

@@ -190,7 +190,7 @@ public:
     RunCheckpoint run;
     run.engine = scenario::solver_method_names[static_cast<int>(scenario::SolverMethod::fdem)];
     run.loop = state;
-    run.summary = summary_.json();
+    run.summary = summary_.saved();
     run.energy_bytes = energy_csv_.size();
     run.probe_bytes = probe_csv_.size();
     run.gas_bytes = gas_csv_ ? gas_csv_->size() : -1;
