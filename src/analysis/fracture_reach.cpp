@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -86,6 +87,30 @@ Components crack_components(const JointLayout& joints, std::span<const std::uint
   return components;
 }
 
+/// The crack rose and harmonics of a hole's main cracks beyond its crushed zone (HoleReach).
+void crack_rose(const JointLayout& joints, std::span<const std::uint8_t> broken, Components& components, std::int32_t root,
+                const HoleOutline& hole, HoleReach& reach) {
+  double total = 0.0;
+  std::complex<double> sum_2{}, sum_6{};
+  for (std::size_t j = 0; j < broken.size(); ++j) {
+    if (!broken[j] || components.find(joints.vertices[j][0]) != root) continue;
+    const auto& s = joints.segment[j];
+    const double dx = 0.5 * (s[0] + s[2]) - hole.centre_x, dy = 0.5 * (s[1] + s[3]) - hole.centre_y;
+    if (std::hypot(dx, dy) <= reach.crushed_radius) continue;
+    const double length = std::hypot(s[2] - s[0], s[3] - s[1]);
+    const double angle = std::atan2(dy, dx) + (dy < 0.0 ? 2.0 * M_PI : 0.0);  // [0, 2π)
+    const int sector = std::min(HoleReach::sectors - 1, static_cast<int>(angle / (2.0 * M_PI / HoleReach::sectors)));
+    reach.sector_length[sector] += length;
+    total += length;
+    sum_2 += length * std::polar(1.0, 2.0 * angle);
+    sum_6 += length * std::polar(1.0, 6.0 * angle);
+  }
+  if (total <= 0.0) return;
+  reach.harmonic_2 = std::abs(sum_2) / total;
+  reach.harmonic_2_direction = 0.5 * std::arg(sum_2) + (std::arg(sum_2) < 0.0 ? M_PI : 0.0);
+  reach.harmonic_6 = std::abs(sum_6) / total;
+}
+
 }  // namespace
 
 std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std::uint8_t> broken,
@@ -163,6 +188,7 @@ std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std
     int crushed = 0;
     while (crushed < rings && total[crushed] > 0.0 && cracked[crushed] >= 0.5 * total[crushed]) ++crushed;
     reach.crushed_radius = hole.radius + crushed * ring;
+    crack_rose(joints, broken, components, root, hole, reach);
   }
   return result;
 }

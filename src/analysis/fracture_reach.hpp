@@ -19,6 +19,13 @@
 ///    nearest other hole (unbounded for a single hole). At least the hole radius.
 ///  * Crushed-zone radius: the outer radius of the rings around the hole, one wall-element size
 ///    wide each, from the wall outwards, in which at least half of the joint length is broken.
+///  * Crack rose: the main-crack length beyond the crushed zone in each of 12 sectors of 30°
+///    around the hole (by the joint midpoint's polar angle, counter-clockwise from +x), and the
+///    angular harmonics H_m = |Σ L_j e^{i m θ_j}| / Σ L_j over the same joints (θ_j each
+///    midpoint's own angle, not its sector's): H_2 and its direction ½ arg(Σ L_j e^{2iθ_j}) say
+///    whether and where cracks prefer one axis (anisotropic in-situ stress); H_6 is the signature
+///    of a mesh whose edges run in three directions (0 for an isotropic crack pattern, whatever its
+///    orientation; a few random cracks leave a floor of about 1/√(number of cracks)).
 ///  * Damage depth from a free surface (seed 001 section 4.2: "the furthest distance of crack
 ///    propagation in the direction vertical to the free surface"): the largest distance from the
 ///    surface of a point of a crack connected to a hole or to the surface.
@@ -56,6 +63,11 @@ struct HoleReach {
   double crushed_radius = 0.0;
   std::int64_t main_cracks = 0;    ///< broken joints connected to the wall
   double main_crack_length = 0.0;  ///< their total length [m]
+  static constexpr int sectors = 12;
+  std::array<double, sectors> sector_length{};  ///< main-crack length beyond the crushed zone per 30° sector [m]
+  double harmonic_2 = 0.0;                      ///< H_2 of those cracks [-]
+  double harmonic_2_direction = 0.0;            ///< the axis they prefer, in [0, π) from +x [rad]
+  double harmonic_6 = 0.0;                      ///< H_6 of those cracks [-]
 };
 
 /// Reach of each hole, from the joints' broken flags.

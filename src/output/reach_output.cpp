@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -76,7 +77,13 @@ nlohmann::json write_reach(const scenario::Scenario& scenario, const fdem::Solve
         {"axial_reach", {{"+x", r.axial_plus_x}, {"-x", r.axial_minus_x}, {"+y", r.axial_plus_y}, {"-y", r.axial_minus_y}}},
         {"crushed_radius", r.crushed_radius},
         {"main_cracks", r.main_cracks},
-        {"main_crack_length", r.main_crack_length}};
+        {"main_crack_length", r.main_crack_length},
+        {"crack_rose",
+         {{"sector_degrees", 360 / analysis::HoleReach::sectors},
+          {"sector_length", r.sector_length},
+          {"harmonic_2", r.harmonic_2},
+          {"harmonic_2_direction_degrees", r.harmonic_2_direction * 180.0 / M_PI},
+          {"harmonic_6", r.harmonic_6}}}};
     fmt::print(out.get(),
                "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n",
                scenario.holes[h].geometry.name, holes[h].centre_x, holes[h].centre_y, holes[h].radius, r.equivalent_radius,

@@ -176,3 +176,49 @@ TEST(FractureReach, RejectsMismatchedFlags) {
 
 }  // namespace
 }  // namespace brisance::analysis
+
+namespace brisance::analysis {
+namespace {
+
+TEST(CrackRose, HarmonicsOfRadialCrackSets) {
+  constexpr int length = 20;
+  auto rose = [](std::initializer_list<int> directions) {
+    PolarLayout p;
+    for (const int angle : directions) p.radial_crack(angle, 0, length);
+    return hole_reach(p.layout, p.broken, std::span(&p.hole, 1))[0];
+  };
+  // Two opposite cracks along the diagonal 45°/225°: one preferred axis (H_2 = 1, at 45°); six-fold
+  // harmonic 1 as well (6 × 180° is a full turn), which is why H_6 needs many cracks to mean much.
+  const HoleReach diagonal = rose({2, 10});
+  EXPECT_NEAR(diagonal.harmonic_2, 1.0, 1e-12);
+  EXPECT_NEAR(diagonal.harmonic_2_direction, M_PI / 4, 1e-12);
+  EXPECT_NEAR(diagonal.harmonic_6, 1.0, 1e-12);
+  EXPECT_NEAR(diagonal.sector_length[1], length * ring_width, 1e-12) << "45° lies in the 30–60° sector";
+  EXPECT_NEAR(diagonal.sector_length[7], length * ring_width, 1e-12) << "225° lies in the 210–240° sector";
+  // Four cracks at right angles: no preferred axis and no six-fold pattern.
+  const HoleReach cross = rose({0, 4, 8, 12});
+  EXPECT_NEAR(cross.harmonic_2, 0.0, 1e-12);
+  EXPECT_NEAR(cross.harmonic_6, 0.0, 1e-12);
+  double total = 0.0;
+  for (const double sector : cross.sector_length) total += sector;
+  EXPECT_NEAR(total, cross.main_crack_length, 1e-12) << "no crushed zone: every main crack is in the rose";
+}
+
+TEST(CrackRose, LeavesTheCrushedZoneOut) {
+  PolarLayout p;
+  for (std::size_t j = 0; j < p.broken.size(); ++j) {
+    const auto& s = p.layout.segment[j];
+    if (std::hypot(0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3])) < hole_radius + 3 * ring_width) p.broken[j] = 1;
+  }
+  p.radial_crack(4, 3, 10);  // one crack along +y beyond the crushed rings
+  const HoleReach reach = hole_reach(p.layout, p.broken, std::span(&p.hole, 1))[0];
+  ASSERT_GT(reach.crushed_radius, hole_radius + 2.5 * ring_width);
+  double total = 0.0;
+  for (const double sector : reach.sector_length) total += sector;
+  EXPECT_NEAR(total, 7 * ring_width, 1e-12);
+  EXPECT_NEAR(reach.sector_length[3], 7 * ring_width, 1e-12) << "90° lies in the 90–120° sector";
+  EXPECT_NEAR(reach.harmonic_2_direction, M_PI / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace brisance::analysis
