@@ -193,6 +193,22 @@ std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std
   return result;
 }
 
+std::vector<std::uint8_t> in_crushed_zone(const JointLayout& joints, std::span<const HoleOutline> holes,
+                                          std::span<const HoleReach> reach) {
+  if (reach.size() != holes.size()) throw std::invalid_argument("in_crushed_zone: holes and reach differ in number");
+  std::vector<std::uint8_t> inside(joints.segment.size(), 0);
+  for (std::size_t j = 0; j < joints.segment.size(); ++j) {
+    const auto& s = joints.segment[j];
+    const double x = 0.5 * (s[0] + s[2]), y = 0.5 * (s[1] + s[3]);
+    double nearest = std::numeric_limits<double>::infinity();
+    std::size_t hole = 0;
+    for (std::size_t h = 0; h < holes.size(); ++h)
+      if (const double d = std::hypot(x - holes[h].centre_x, y - holes[h].centre_y); d < nearest) nearest = d, hole = h;
+    inside[j] = !holes.empty() && nearest <= reach[hole].crushed_radius;
+  }
+  return inside;
+}
+
 std::vector<double> damage_depth(const JointLayout& joints, std::span<const std::uint8_t> broken,
                                  std::span<const HoleOutline> holes, std::span<const SurfaceOutline> surfaces) {
   check_sizes(joints, broken);

@@ -74,6 +74,11 @@ struct HoleReach {
 std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std::uint8_t> broken,
                                   std::span<const HoleOutline> holes);
 
+/// Per joint, 1 if its midpoint lies within the crushed radius of its nearest hole (`reach` from
+/// hole_reach on the same holes), else 0.
+std::vector<std::uint8_t> in_crushed_zone(const JointLayout& joints, std::span<const HoleOutline> holes,
+                                          std::span<const HoleReach> reach);
+
 /// Damage depth [m] below each free surface: cracks connected to any hole or to that surface count.
 std::vector<double> damage_depth(const JointLayout& joints, std::span<const std::uint8_t> broken,
                                  std::span<const HoleOutline> holes, std::span<const SurfaceOutline> surfaces);

@@ -26,6 +26,7 @@
 #include "core/error.hpp"
 #include "fdem/element_check.hpp"
 #include "gas/gas_model.hpp"
+#include "gas/volume_split.hpp"
 #include "mesh/mesh_jitter.hpp"
 #include "output/fdem_blast_output.hpp"
 #include "output/field_output.hpp"
@@ -166,7 +167,7 @@ public:
       peak_time_ = resume->peak_time;
       energy_time_ = resume->energy_time;
       fields_.restore(resume->snapshots);
-      if (solver_.gas()) gas_csv_ = std::make_unique<output::CsvFile>(out / "gas.csv", resume->gas_bytes);
+      if (solver_.gas()) open_gas_csv(resume->gas_bytes);
       return;
     }
     energy_csv_.row(energy_header);
@@ -175,11 +176,12 @@ public:
       for (const char* column : {"vx", "vy", "sxx", "syy", "sxy"}) header += fmt::format(",{}_{}", probe.name, column);
     probe_csv_.row(header + "\n");
     if (solver_.gas()) {
-      // gas.csv: each hole's gas pressure, the volume it fills and the cracks it has reached.
-      gas_csv_ = std::make_unique<output::CsvFile>(out / "gas.csv");
+      // gas.csv: each hole's gas pressure, the volume it fills and the cracks it has reached, and
+      // where that volume is (gas/volume_split.hpp).
+      open_gas_csv(-1);
       std::string gas_header = "time";
       for (const scenario::HoleSpec& hole : scenario.holes)
-        for (const char* column : {"pressure", "volume", "wetted_cracks"})
+        for (const char* column : {"pressure", "volume", "wetted_cracks", "volume_hole", "volume_crushed_zone", "volume_cracks"})
           gas_header += fmt::format(",{}_{}", hole.geometry.name, column);
       gas_csv_->row(gas_header + "\n");
     }
@@ -260,10 +262,24 @@ private:
   void write_gas(double time) {
     if (!gas_csv_) return;
     const gas::GasModel& gas = *solver_.gas();
+    // The crushed zones as they are now: hole_reach on the current broken flags.
+    const std::vector<std::uint8_t>& broken = solver_.joints().broken;
+    const std::vector<analysis::HoleReach> reach = analysis::hole_reach(gas_reach_.layout, broken, gas_reach_.holes);
+    const std::vector<gas::GasVolumeParts> parts =
+        gas::split_gas_volume(gas, solver_.gas_hole_volume(), solver_.gas_joint_volume(),
+                              analysis::in_crushed_zone(gas_reach_.layout, gas_reach_.holes, reach));
     std::string row = fmt::format("{:.9e}", time);
     for (std::size_t h = 0; h < scenario_.holes.size(); ++h)
-      row += fmt::format(",{:.9e},{:.9e},{}", gas.hole_pressure()[h], gas.hole_gas_volume()[h], gas.hole_wetted_joints()[h]);
+      row += fmt::format(",{:.9e},{:.9e},{},{:.9e},{:.9e},{:.9e}", gas.hole_pressure()[h], gas.hole_gas_volume()[h],
+                         gas.hole_wetted_joints()[h], parts[h].hole, parts[h].crushed_zone, parts[h].cracks);
     gas_csv_->row(row + "\n");
+  }
+
+  /// gas.csv, new (`bytes` < 0) or cut back to `bytes`, and the joint layout its volume split uses.
+  void open_gas_csv(std::int64_t bytes) {
+    gas_csv_ = bytes < 0 ? std::make_unique<output::CsvFile>(out_ / "gas.csv")
+                         : std::make_unique<output::CsvFile>(out_ / "gas.csv", bytes);
+    gas_reach_ = output::reach_inputs(scenario_, solver_);
   }
 
   const scenario::Scenario& scenario_;
@@ -276,6 +292,7 @@ private:
   output::FieldOutput fields_;
   output::CsvFile energy_csv_, probe_csv_;
   std::unique_ptr<output::CsvFile> gas_csv_;
+  output::ReachInputs gas_reach_;  ///< the joints and holes for gas.csv's crushed-zone volume
   std::vector<analysis::ProbeSample> samples_;
   std::vector<double> peak_velocity_, peak_time_;
   double energy_time_ = 0.0;

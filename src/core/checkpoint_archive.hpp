@@ -48,7 +48,8 @@
 namespace brisance::core {
 
 /// The version of the layout this build writes and reads.
-inline constexpr std::uint32_t checkpoint_format_version = 2;  // 2: cohesive states carry their plastic work by mode
+// 2: cohesive states carry their plastic work by mode; 3: the gas model keeps each joint's gas group
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 /// A value the archive stores as its bytes: arithmetic, enum (with a fixed underlying type, so
 /// that any stored byte pattern is a valid value) or a trivially copyable class without padding

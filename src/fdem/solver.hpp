@@ -126,6 +126,9 @@ public:
   const contact::ContactSearch* contact_search() const { return contact_search_.get(); }
   /// The detonation-gas model, when the setup has gas (pressures at the last step).
   const gas::GasModel* gas() const { return gas_.get(); }
+  /// The hole areas and crack openings the gas model saw at its last update [m²] (gas holes, joints).
+  std::span<const double> gas_hole_volume() const { return gas_hole_volume_; }
+  std::span<const double> gas_joint_volume() const { return joint_volume_; }
   /// Contact energies and the number of overlapping pairs at the last step.
   const contact::ContactEnergies& contact_energies() const { return contact_forces_.energies(); }
 
@@ -263,6 +266,7 @@ private:
   std::vector<std::int32_t> gas_hole_load_;                               ///< per gas hole: its load
   std::vector<std::vector<std::array<std::int32_t, 2>>> gas_hole_edges_;  ///< per gas hole: wall edges
   std::vector<std::array<double, 2>> gas_hole_centre_;                    ///< per gas hole: reference wall centre
+  std::vector<double> gas_hole_volume_;                                   ///< per gas hole: area at the last update
   std::vector<double> load_gas_pressure_;                                 ///< per load: gas pressure on it [Pa]
   std::vector<double> joint_volume_;                                      ///< opened area of each broken joint [m²]
   std::vector<std::int32_t> gas_force_node_;                              ///< crack-face forces this step

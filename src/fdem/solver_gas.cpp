@@ -52,6 +52,7 @@ void Solver::build_gas() {
     initial_volume.push_back(hole_area(gas_hole_edges_.size() - 1));
     charges.push_back(hole.charge);
   }
+  gas_hole_volume_ = initial_volume;
   gas_ = std::make_unique<gas::ConstantFrontGas>(std::move(topology), std::move(charges), setup_.gas->parameters,
                                                  std::move(initial_volume));
   load_gas_pressure_.assign(setup_.loads.size(), 0.0);
@@ -78,8 +79,8 @@ void Solver::update_gas() {
   if (!gas_ || relaxing_) return;
   const double* x = nodes_.x.data();
   const double* y = nodes_.y.data();
-  std::vector<double> hole_volume;
-  for (std::size_t h = 0; h < gas_hole_edges_.size(); ++h) hole_volume.push_back(hole_area(h));
+  gas_hole_volume_.resize(gas_hole_edges_.size());
+  for (std::size_t h = 0; h < gas_hole_edges_.size(); ++h) gas_hole_volume_[h] = hole_area(h);
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     if (!joints_.broken[j]) continue;
     // The gap between the faces: quadrilateral a1, a2, b2, b1 (clockwise when open, B being on
@@ -88,7 +89,7 @@ void Solver::update_gas() {
     const double cross = (x[n[3]] - x[n[0]]) * (y[n[2]] - y[n[1]]) - (y[n[3]] - y[n[0]]) * (x[n[2]] - x[n[1]]);
     joint_volume_[j] = std::max(0.0, -0.5 * cross);
   }
-  gas_->update({hole_volume, joint_volume_, joints_.broken}, time_);
+  gas_->update({gas_hole_volume_, joint_volume_, joints_.broken}, time_);
   for (std::size_t h = 0; h < gas_hole_load_.size(); ++h) load_gas_pressure_[gas_hole_load_[h]] = gas_->hole_pressure()[h];
   const std::span<const double> pressure = gas_->joint_pressure();
   for (std::size_t j = 0; j < joints_.size(); ++j) {

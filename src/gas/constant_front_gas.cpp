@@ -57,6 +57,7 @@ ConstantFrontGas::ConstantFrontGas(CrackTopology topology, std::vector<HoleCharg
   hole_wetted_joints_.assign(hole_count, 0);
   joint_pressure_.assign(joint_count, 0.0);
   hole_group_.assign(hole_count, -1);
+  joint_group_.assign(joint_count, -1);
 }
 
 void ConstantFrontGas::relax(std::size_t hole, std::vector<std::int32_t>& seeds) {
@@ -194,8 +195,14 @@ void ConstantFrontGas::update(const GasGeometry& geometry, double time) {
       hole_wetted_joints_[h] = group_joints_[root];
     }
   }
-  for (const std::int32_t j : broken_joints_)
-    joint_pressure_[j] = joint_arrival_[j] <= time ? pressure(find(topology_.joint_vertices[j][0])) : 0.0;
+  for (const std::int32_t j : broken_joints_) {
+    const bool wetted = joint_arrival_[j] <= time;
+    const std::int32_t root = wetted ? find(topology_.joint_vertices[j][0]) : -1;
+    joint_pressure_[j] = wetted ? pressure(root) : 0.0;
+    // A wetted crack whose group holds no gas (e.g. one reached from a hole whose charge has not
+    // started) belongs to no hole's gas.
+    joint_group_[j] = wetted && group_content_[root] > 0.0 ? root : -1;
+  }
   for (const std::int32_t root : roots)
     group_content_[root] = group_volume_[root] = group_fill_pressure_[root] = 0.0, group_joints_[root] = 0;
 }

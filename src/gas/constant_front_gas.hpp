@@ -58,8 +58,8 @@ public:
 
   /// Time at which the front reaches each joint's midpoint [s] (infinite: not on a gas path yet).
   std::span<const double> joint_arrival() const { return joint_arrival_; }
-  /// Gas group of each hole at the last update (holes in one group share their gas), −1 for none.
-  std::span<const std::int32_t> hole_group() const { return hole_group_; }
+  std::span<const std::int32_t> hole_group() const override { return hole_group_; }
+  std::span<const std::int32_t> joint_group() const override { return joint_group_; }
   /// Total gas content Σμ released so far [m² Pa^{1/γ}] (constant once every hole has started).
   double gas_content() const { return released_content_; }
 
@@ -91,6 +91,7 @@ private:
   std::vector<double> hole_pressure_, joint_pressure_, hole_gas_volume_;
   std::vector<std::int32_t> hole_wetted_joints_;
   std::vector<std::int32_t> hole_group_;
+  std::vector<std::int32_t> joint_group_;
   double released_content_ = 0.0;
 };
 

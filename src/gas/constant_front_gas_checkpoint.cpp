@@ -19,6 +19,7 @@ void ConstantFrontGas::save_state(core::CheckpointWriter& writer) const {
   writer.write(hole_gas_volume_);
   writer.write(hole_wetted_joints_);
   writer.write(hole_group_);
+  writer.write(joint_group_);
   writer.write(released_content_);
 }
 
@@ -50,7 +51,7 @@ void ConstantFrontGas::load_state(core::CheckpointReader& reader) {
   for (std::size_t h = 0; h < hole_count; ++h)
     reader.expect_count(distance[h].size(), emits(h) ? node_count : 0, "gas distances of a hole");
   std::vector<double> joint_arrival, hole_pressure, joint_pressure, hole_gas_volume;
-  std::vector<std::int32_t> hole_wetted_joints, hole_group;
+  std::vector<std::int32_t> hole_wetted_joints, hole_group, joint_group;
   reader.read(joint_arrival, joint_count, "gas joint arrival times");
   reader.read(hole_pressure, hole_count, "gas hole pressures");
   reader.read(joint_pressure, joint_count, "gas joint pressures");
@@ -59,6 +60,9 @@ void ConstantFrontGas::load_state(core::CheckpointReader& reader) {
   reader.read(hole_group, hole_count, "gas hole groups");
   for (const std::int32_t group : hole_group)
     if (group < -1 || group >= static_cast<std::int64_t>(node_count)) reader.fail("gas hole groups: a group outside the graph");
+  reader.read(joint_group, joint_count, "gas joint groups");
+  for (const std::int32_t group : joint_group)
+    if (group < -1 || group >= static_cast<std::int64_t>(node_count)) reader.fail("gas joint groups: a group outside the graph");
   const auto released_content = reader.read<double>("gas released content");
 
   incident_ = std::move(incident);
@@ -71,6 +75,7 @@ void ConstantFrontGas::load_state(core::CheckpointReader& reader) {
   hole_gas_volume_ = std::move(hole_gas_volume);
   hole_wetted_joints_ = std::move(hole_wetted_joints);
   hole_group_ = std::move(hole_group);
+  joint_group_ = std::move(joint_group);
   released_content_ = released_content;
 }
 

@@ -45,6 +45,10 @@ public:
   virtual std::span<const double> hole_gas_volume() const = 0;
   /// Number of cracks (broken joints) each hole's gas has reached; 0 where there is no gas.
   virtual std::span<const std::int32_t> hole_wetted_joints() const = 0;
+  /// Gas group of each hole at the last update (holes whose gas has joined share one), −1 for none.
+  virtual std::span<const std::int32_t> hole_group() const = 0;
+  /// Gas group of each joint whose faces the gas reached at the last update, −1 for the others.
+  virtual std::span<const std::int32_t> joint_group() const = 0;
   /// Writes the state that evolves (checkpoints, core/checkpoint_archive.hpp), in the open section.
   virtual void save_state(core::CheckpointWriter& writer) const = 0;
   /// Reads what save_state wrote into a model built from the same set-up (InputError when it does not match).

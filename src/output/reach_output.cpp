@@ -33,23 +33,29 @@ void group_outline(const fdem::Solver& solver, const std::string& name, std::vec
 
 }  // namespace
 
-nlohmann::json write_reach(const scenario::Scenario& scenario, const fdem::Solver& solver, const std::filesystem::path& folder) {
+ReachInputs reach_inputs(const scenario::Scenario& scenario, const fdem::Solver& solver) {
   const fracture::JointSet& joints = solver.joints();
   const fdem::NodeArrays& nodes = solver.nodes();
   const auto& original = solver.original_triangles();
-  analysis::JointLayout layout;
+  ReachInputs inputs;
+  analysis::JointLayout& layout = inputs.layout;
   for (const auto& t : original) layout.vertex_count = std::max({layout.vertex_count, t[0] + 1, t[1] + 1, t[2] + 1});
   for (const auto& n : joints.nodes) {
     layout.vertices.push_back({original[n[0] / 3][n[0] % 3], original[n[1] / 3][n[1] % 3]});
     layout.segment.push_back({nodes.x0[n[0]], nodes.y0[n[0]], nodes.x0[n[1]], nodes.y0[n[1]]});
   }
-  std::vector<analysis::HoleOutline> holes;
   for (const scenario::HoleSpec& hole : scenario.holes) {
     analysis::HoleOutline outline{hole.geometry.x, hole.geometry.y, 0.5 * hole.geometry.diameter, {}};
     std::vector<std::array<double, 4>> unused;
     group_outline(solver, hole.geometry.name, outline.wall_vertices, unused);
-    holes.push_back(std::move(outline));
+    inputs.holes.push_back(std::move(outline));
   }
+  return inputs;
+}
+
+nlohmann::json write_reach(const scenario::Scenario& scenario, const fdem::Solver& solver, const std::filesystem::path& folder) {
+  const fracture::JointSet& joints = solver.joints();
+  const auto [layout, holes] = reach_inputs(scenario, solver);
   std::vector<analysis::SurfaceOutline> surfaces;
   std::vector<std::string> surface_names;
   for (const auto& [side, kind] : scenario.boundaries) {

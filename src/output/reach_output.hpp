@@ -6,10 +6,18 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "analysis/fracture_reach.hpp"
 #include "fdem/solver.hpp"
 #include "scenario/scenario.hpp"
 
 namespace brisance::output {
+
+/// The joints and the scenario's holes in the reference configuration, as the reach metrics take them.
+struct ReachInputs {
+  analysis::JointLayout layout;
+  std::vector<analysis::HoleOutline> holes;  ///< in the order of scenario.holes
+};
+ReachInputs reach_inputs(const scenario::Scenario& scenario, const fdem::Solver& solver);
 
 /// Measures the reach of every hole of the scenario and the damage depth below every side
 /// declared `free` in [boundary]; writes holes.csv and returns {"holes": …, "free_surfaces": …}.

@@ -69,7 +69,13 @@ def measure(brisance):
             gas[name] = {"rows": len(rows), "first_pressure": float(rows[0]["blasthole_pressure"]) if rows else 0.0,
                          "fill_pressure": summary["holes"]["blasthole"]["borehole_pressure"],
                          "invariant_spread": (max(invariant) - min(invariant)) / max(invariant) if rows else 1.0,
-                         "last_wetted": int(rows[-1]["blasthole_wetted_cracks"]) if rows else 0}
+                         "last_wetted": int(rows[-1]["blasthole_wetted_cracks"]) if rows else 0,
+                         # gas/volume_split.hpp: hole + crushed zone + cracks = V on every row.
+                         "split_error": max(abs(float(r["blasthole_volume_hole"]) + float(r["blasthole_volume_crushed_zone"])
+                                                + float(r["blasthole_volume_cracks"]) - float(r["blasthole_volume"]))
+                                            / float(r["blasthole_volume"]) for r in rows) if rows else 1.0,
+                         "last_parts": {k: float(rows[-1][f"blasthole_volume_{k}"]) for k in ("hole", "crushed_zone", "cracks")}
+                         if rows else {}}
     return {"runs": runs, "pif": pif}, gas
 
 
@@ -98,6 +104,10 @@ class PifRegressionTest(unittest.TestCase):
                 self.assertLessEqual(gas["first_pressure"], gas["fill_pressure"] * (1 + 1e-9))
                 self.assertLess(gas["invariant_spread"], 1e-6, "p V^gamma is constant for one hole's gas")
                 self.assertGreater(gas["last_wetted"], 0, "the gas has entered the cracks")
+                # To the rounding of gas.csv's 10 significant digits (four numbers, 5e-10 each).
+                self.assertLess(gas["split_error"], 3e-9, "the volume's parts add up to V")
+                print(f"{name}: gas volume at the end {gas['last_parts']}", file=sys.stderr)
+                self.assertGreater(gas["last_parts"]["crushed_zone"] + gas["last_parts"]["cracks"], 0.0)
 
     def test_against_reference(self):
         for name, run in self.measured["runs"].items():
