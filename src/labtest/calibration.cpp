@@ -240,6 +240,8 @@ BreakCounts count_breaks(const fracture::JointSet& joints) {
     }
     counts.length += joints.length[static_cast<std::size_t>(record.joint)];
   }
+  for (const fracture::CohesiveState& point : joints.state)
+    counts.work_opening += point.work_opening, counts.work_slip += point.work_slip;
   return counts;
 }
 

@@ -68,6 +68,9 @@ struct LabCurve {
 struct BreakCounts {
   std::int64_t mode_i = 0, mode_ii = 0, mixed = 0;
   double length = 0.0;  ///< Σ reference lengths of the broken joints [m]
+  /// Plastic work of every joint (broken or not) by its opening (mode I) and its slip (mode II)
+  /// [J/m]: which mode the fracture energy went into, more telling than the counts.
+  double work_opening = 0.0, work_slip = 0.0;
   std::int64_t total() const { return mode_i + mode_ii + mixed; }
 };
 

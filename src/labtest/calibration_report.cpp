@@ -37,8 +37,9 @@ std::optional<std::pair<std::string, double>> reference_bts(const scenario::Scen
 }
 
 nlohmann::json breaks_json(const BreakCounts& b) {
-  return {
-      {"broken_joints", b.total()}, {"mode_I", b.mode_i}, {"mode_II", b.mode_ii}, {"mixed", b.mixed}, {"crack_length", b.length}};
+  return {{"broken_joints", b.total()}, {"mode_I", b.mode_i},       {"mode_II", b.mode_ii},
+          {"mixed", b.mixed},           {"crack_length", b.length}, {"work_opening", b.work_opening},
+          {"work_slip", b.work_slip}};
 }
 
 nlohmann::json cost_json(const RunCost& c) {

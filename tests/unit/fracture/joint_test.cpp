@@ -109,6 +109,31 @@ TEST_P(JointLaw, ModeIIUnderCompressionFollowsMohrCoulomb) {
   }
 }
 
+TEST_P(JointLaw, InclinedOpeningPaysSlipAtTheCohesion) {
+  // A crack that must follow mesh edges opens an edge inclined by β to its opening direction as
+  // much by slip as by opening: B moves along (cos β, sin β). With both parts plastic from the
+  // start (the penalty branch is ~0.1 µm of the ~66 µm), D = k u with
+  // k = √((cos β/δ_I)² + (sin β/δ_II)²), δ_I = G_I/(f_t S), δ_II = G_II/(c S), S = ∫z, and the
+  // works to D = 1 are W_I = f_t cos β S/k and W_II = c sin β S/k per unit length. For seed 001
+  // (c = 19 MPa, 3.2 f_t; G_II = 3 G_I) at β = 30°: W_I = 171, W_II = 312 J/m² (linear), so an
+  // edge 30° off a tensile crack costs 2.4 G_I, two thirds of it booked as slip: why the
+  // Brazilian disc and the blasts dissipate mostly "mode II" work on edge-following cracks.
+  const double beta = 30.0 * M_PI / 180.0, f_t = 6e6, c = 19e6;
+  const double area = softening_integral(GetParam());
+  const double delta_i = 200.0 / (f_t * area), delta_ii = 600.0 / (c * area);
+  const double k = std::hypot(std::cos(beta) / delta_i, std::sin(beta) / delta_ii);
+  TwoTriangles pair(GetParam());
+  const Pull pull = drive(pair, 0.0, std::cos(beta), std::sin(beta), 200000, 200e-6);
+  ASSERT_TRUE(pull.broken);
+  const double opening = pair.joints.state[0].work_opening + pair.joints.state[1].work_opening;
+  const double slip = pair.joints.state[0].work_slip + pair.joints.state[1].work_slip;
+  const double expected_opening = f_t * std::cos(beta) * area / k * edge, expected_slip = c * std::sin(beta) * area / k * edge;
+  EXPECT_NEAR(opening, expected_opening, 0.02 * expected_opening);
+  EXPECT_NEAR(slip, expected_slip, 0.02 * expected_slip);
+  EXPECT_NEAR(pull.work, expected_opening + expected_slip, 0.02 * (expected_opening + expected_slip));
+  EXPECT_GT(slip, opening) << "the slip's share exceeds the opening's at 30° already";
+}
+
 INSTANTIATE_TEST_SUITE_P(Curves, JointLaw, ::testing::Values(SofteningCurve::linear, SofteningCurve::munjiza));
 
 TEST(Softening, CurvesAndIntegrals) {
