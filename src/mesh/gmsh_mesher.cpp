@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "mesh/mesh_generator.hpp"
+#include "mesh/radial_pattern.hpp"
 
 namespace brisance::mesh {
 namespace {
@@ -190,6 +191,13 @@ TriangleMesh extract_model_mesh(const std::string& source) {
   return mesh;
 }
 
+/// Distance from a circle (centre, radius) to the domain's outer boundary [m], negative when it crosses it.
+double clearance_to_outer(const DomainShape& domain, double x, double y, double radius) {
+  return domain.kind == DomainShape::Kind::rectangle
+             ? std::min(0.5 * domain.width - std::abs(x), 0.5 * domain.height - std::abs(y)) - radius
+             : 0.5 * domain.diameter - std::hypot(x, y) - radius;
+}
+
 /// Throws InputError unless the domain, sizes and holes make a meshable geometry.
 void validate_request(const DomainShape& domain, const std::vector<Hole>& holes, const MeshSizing& sizing) {
   const auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
@@ -237,10 +245,7 @@ void validate_request(const DomainShape& domain, const std::vector<Hole>& holes,
     if (!std::isfinite(hole.x) || !std::isfinite(hole.y))
       throw InputError(fmt::format("mesh: hole '{}' has a non-finite centre", hole.name));
     const double radius = 0.5 * hole.diameter;
-    const double clearance =
-        domain.kind == DomainShape::Kind::rectangle
-            ? std::min(0.5 * domain.width - std::abs(hole.x), 0.5 * domain.height - std::abs(hole.y)) - radius
-            : 0.5 * domain.diameter - std::hypot(hole.x, hole.y) - radius;
+    const double clearance = clearance_to_outer(domain, hole.x, hole.y, radius);
     if (clearance < gap)
       throw InputError(
           fmt::format("mesh: hole '{}' (centre ({:g}, {:g}) m, diameter {:g} m) is not inside the domain "
@@ -256,6 +261,38 @@ void validate_request(const DomainShape& domain, const std::vector<Hole>& holes,
                                      hole.name, separation, gap));
     }
   }
+}
+
+/// Throws InputError unless every radial zone lies inside the domain and clear of the others,
+/// with a gap of size_at_holes (validate_request's rule for the holes themselves).
+void validate_zones(const DomainShape& domain, const std::vector<Hole>& holes, const std::vector<RadialZone>& zones,
+                    const MeshSizing& sizing) {
+  const double gap = sizing.size_at_holes;
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    const Hole& hole = holes[i];
+    const double outer = zones[i].ring_radius.back();
+    if (clearance_to_outer(domain, hole.x, hole.y, outer) < gap)
+      throw InputError(
+          fmt::format("mesh: the radial zone of hole '{}' (out to {:g} m from its centre) leaves less than "
+                      "size_at_holes = {:g} m to the outer boundary; lower mesh.radial_radius",
+                      hole.name, outer, gap));
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::hypot(hole.x - holes[j].x, hole.y - holes[j].y) < outer + zones[j].ring_radius.back() + gap)
+        throw InputError(fmt::format("mesh: the radial zones of holes '{}' and '{}' overlap; lower mesh.radial_radius",
+                                     holes[j].name, hole.name));
+  }
+}
+
+/// Adds the closed polygon through a radial zone's outer ring, each side one mesh edge, and returns its lines.
+std::vector<int> add_ring_polygon(const RadialZone& zone) {
+  namespace geo = gmsh::model::geo;
+  std::vector<int> points, lines;
+  for (const std::int32_t node : zone.outer()) points.push_back(geo::addPoint(zone.x[node], zone.y[node], 0.0));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    lines.push_back(geo::addLine(points[i], points[(i + 1) % points.size()]));
+    geo::mesh::setTransfiniteCurve(lines.back(), 2);  // its two end points only
+  }
+  return lines;
 }
 
 /// Adds a full circle as four counter-clockwise arcs (Gmsh arcs must be under π) and returns them.
@@ -277,7 +314,8 @@ void add_boundary_group(const std::vector<int>& curves, const std::string& name)
 }
 
 /// Builds the geometry, size field and physical groups of the request in the current model.
-void build_model(const DomainShape& domain, const std::vector<Hole>& holes, const MeshSizing& sizing) {
+void build_model(const DomainShape& domain, const std::vector<Hole>& holes, const std::vector<RadialZone>& zones,
+                 const MeshSizing& sizing) {
   namespace geo = gmsh::model::geo;
   namespace field = gmsh::model::mesh::field;
   gmsh::model::add("brisance");
@@ -302,10 +340,19 @@ void build_model(const DomainShape& domain, const std::vector<Hole>& holes, cons
   }
   std::vector<double> hole_curves;
   std::size_t points_per_curve = 20;
-  for (const Hole& hole : holes) {
+  for (std::size_t h = 0; h < holes.size(); ++h) {
+    const Hole& hole = holes[h];
+    // The wall circle measures the size field's distance; with a radial zone the mesh's hole is
+    // the zone's outer polygon instead, and the circle stays out of the surface.
     const std::vector<int> arcs = add_circle(hole.x, hole.y, 0.5 * hole.diameter);
-    loops.push_back(geo::addCurveLoop(arcs));
-    groups.emplace_back(arcs, hole.name);
+    if (zones.empty()) {
+      loops.push_back(geo::addCurveLoop(arcs));
+      groups.emplace_back(arcs, hole.name);
+    } else {
+      const std::vector<int> polygon = add_ring_polygon(zones[h]);
+      loops.push_back(geo::addCurveLoop(polygon));
+      groups.emplace_back(polygon, radial_zone_group(hole));
+    }
     hole_curves.insert(hole_curves.end(), arcs.begin(), arcs.end());
     // Sample each quarter arc at a fifth of the wall size so the sampled distance is accurate.
     const double quarter_arc = 0.25 * std::numbers::pi * hole.diameter;
@@ -358,15 +405,27 @@ void build_model(const DomainShape& domain, const std::vector<Hole>& holes, cons
 /// Graded Delaunay mesh of a rectangle or disc with circular holes, by Gmsh.
 TriangleMesh generate_mesh(const DomainShape& domain, const std::vector<Hole>& holes, const MeshSizing& sizing) {
   validate_request(domain, holes, sizing);
-  const std::lock_guard lock(gmsh_mutex());
-  const GmshSession session;
-  try {
-    build_model(domain, holes, sizing);
-    gmsh::model::mesh::generate(2);
-    return extract_model_mesh("generated mesh");
-  } catch (const std::string& message) {
-    throw Error(ExitCode::failure, "Gmsh failed to mesh the domain: " + message);
+  std::vector<RadialZone> zones;
+  if (sizing.radial_radius > 0.0)
+    for (const Hole& hole : holes) zones.push_back(radial_zone(hole, sizing, sizing.radial_radius));
+  validate_zones(domain, holes, zones, sizing);
+  TriangleMesh mesh;
+  {
+    const std::lock_guard lock(gmsh_mutex());
+    const GmshSession session;
+    try {
+      build_model(domain, holes, zones, sizing);
+      gmsh::model::mesh::generate(2);
+      mesh = extract_model_mesh("generated mesh");
+    } catch (const std::string& message) {
+      throw Error(ExitCode::failure, "Gmsh failed to mesh the domain: " + message);
+    }
   }
+  if (zones.empty()) return mesh;
+  for (std::size_t h = 0; h < holes.size(); ++h) insert_radial_zone(mesh, holes[h], zones[h]);
+  orient_and_validate(mesh, "generated mesh");
+  renumber_morton(mesh);
+  return mesh;
 }
 
 /// Reads the linear triangles and 1D physical groups of a Gmsh .msh file.

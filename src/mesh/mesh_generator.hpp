@@ -38,13 +38,18 @@ struct MeshSizing {
   /// Gmsh's 2D algorithm (Mesh.Algorithm): 6 frontal-Delaunay (the default: the best-shaped
   /// triangles, and the most regular lattice), 5 Delaunay, 1 MeshAdapt.
   int algorithm = 6;
+  /// > 0: an actinomorphic zone of rings and rays around every hole out to this radius from its
+  /// centre (mesh/radial_pattern.hpp), the unstructured mesh beyond it [m]; 0: none.
+  double radial_radius = 0.0;
 };
 
 /// Graded Delaunay mesh by Gmsh. Boundary groups: "left", "right", "bottom", "top" (rectangle)
 /// or "outer" (disc), and one group per hole named after the hole. The size grows linearly
 /// from `size_at_holes` at the hole walls by 15 % of the distance up to `size_max`; without
 /// holes the size is `size_max` everywhere. Reproducible: the same request gives the same arrays.
-/// Nodes and triangles are numbered along a Morton curve (see renumber_morton).
+/// Nodes and triangles are numbered along a Morton curve (see renumber_morton). With
+/// `radial_radius`, each hole sits in a radial zone whose outer ring Gmsh's mesh meets node for
+/// node; the zones must keep size_at_holes to each other and to the outer boundary.
 /// Throws InputError for non-positive sizes or dimensions (size_at_holes is only needed with
 /// holes, and must not exceed size_max), unnamed or same-named holes, and holes that overlap or
 /// leave less than size_at_holes of rock to each other or to the outer boundary.

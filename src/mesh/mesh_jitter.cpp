@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "core/error.hpp"
@@ -108,13 +109,17 @@ double minimum_angle(const TriangleMesh& mesh) {
   return mesh.triangles.empty() ? 0.0 : smallest;
 }
 
-JitterResult jitter_nodes(TriangleMesh& mesh, double fraction, std::uint64_t seed, double angle_floor) {
+JitterResult jitter_nodes(TriangleMesh& mesh, double fraction, std::uint64_t seed, double angle_floor,
+                          std::span<const std::uint8_t> pinned) {
   if (!(fraction >= 0.0 && fraction < 1.0))
     throw InputError(fmt::format("mesh jitter {} must be at least 0 and below 1 (a fraction of the element size)", fraction));
   JitterResult result;
   result.min_angle_before = minimum_angle(mesh);
   std::vector<char> on_boundary(mesh.node_count(), 0);
   for (const auto& edge : mesh.boundary_edges) on_boundary[edge[0]] = on_boundary[edge[1]] = 1;
+  if (!pinned.empty() && pinned.size() != mesh.node_count())
+    throw std::invalid_argument("jitter_nodes: the pinned flags are not one per node");
+  for (std::size_t i = 0; i < pinned.size(); ++i) on_boundary[i] |= pinned[i];
   const NodeTriangles table = node_triangles(mesh);
   // Each triangle's floors from the mesh as it was: checked at every move of one of its nodes,
   // so they hold for its final shape too, however the moves of its three nodes combine.

@@ -21,6 +21,7 @@
 /// edge to 0.4 h and cut the time step by as much, as a first version did).
 #include <cstdint>
 #include <numbers>
+#include <span>
 
 #include "mesh/triangle_mesh.hpp"
 
@@ -49,8 +50,10 @@ struct JitterResult {
 /// file comment says. The draws come from SplitMix64 (core/random.hpp) seeded by `seed` and the
 /// node index, so the result depends only on the mesh, `fraction` and `seed`.
 /// Throws InputError unless 0 ≤ fraction < 1 (a node may not reach its neighbours).
+/// Nodes flagged in `pinned` (one flag per node, or empty for none) stay where they are, like
+/// boundary nodes: e.g. the rings and rays of a radial zone (mesh/radial_pattern.hpp).
 JitterResult jitter_nodes(TriangleMesh& mesh, double fraction, std::uint64_t seed,
-                          double angle_floor = default_jitter_angle_floor);
+                          double angle_floor = default_jitter_angle_floor, std::span<const std::uint8_t> pinned = {});
 
 /// Smallest interior angle of the triangle (a, b, c) [rad]; 0 when it is degenerate.
 double smallest_angle(double ax, double ay, double bx, double by, double cx, double cy);

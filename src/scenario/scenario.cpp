@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "mesh/mesh_jitter.hpp"
+#include "mesh/radial_pattern.hpp"
 #include "scenario/fdem_joints.hpp"
 #include "scenario/scenario_joints.hpp"
 
@@ -216,6 +217,19 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     if (!(scenario.mesh.jitter >= 0.0 && scenario.mesh.jitter < 1.0))
       m.fail("jitter",
              fmt::format("'jitter' is a fraction of the element size, at least 0 and below 1 (got {})", scenario.mesh.jitter));
+    if (m.string("pattern") == "radial") {
+      if (!generated || scenario.holes.empty())
+        m.fail("pattern", "a radial pattern needs a gmsh mesh (no mesh file, not structured) and at least one hole");
+      double largest = 0.0;
+      for (const HoleSpec& hole : scenario.holes) largest = std::max(largest, hole.geometry.diameter);
+      scenario.mesh.sizing.radial_radius = m.has("radial_radius") ? positive(m, "radial_radius") : 10.0 * largest;
+      for (const HoleSpec& hole : scenario.holes)
+        if (scenario.mesh.sizing.radial_radius < 0.5 * hole.geometry.diameter + scenario.mesh.sizing.size_at_holes)
+          m.fail("radial_radius", fmt::format("'radial_radius' must reach at least size_at_holes beyond the wall of hole '{}'",
+                                              hole.geometry.name));
+    } else if (m.has("radial_radius")) {
+      m.fail("radial_radius", "'radial_radius' needs pattern = \"radial\"");
+    }
     const std::int64_t mesh_seed = m.integer("seed");
     if (mesh_seed < 0) m.fail("seed", "'seed' must not be negative");
     scenario.mesh.seed = static_cast<std::uint64_t>(mesh_seed);
@@ -405,7 +419,19 @@ mesh::TriangleMesh unjittered_mesh(const Scenario& scenario) {
 
 mesh::TriangleMesh build_mesh(const Scenario& scenario) {
   mesh::TriangleMesh mesh = unjittered_mesh(scenario);
-  if (scenario.mesh.jitter > 0.0) mesh::jitter_nodes(mesh, scenario.mesh.jitter, scenario.mesh.seed);
+  if (!(scenario.mesh.jitter > 0.0)) return mesh;
+  // Radial zones keep their rings and rays: only the mesh beyond them is jittered.
+  std::vector<std::uint8_t> pinned;
+  if (scenario.mesh.sizing.radial_radius > 0.0) {
+    pinned.assign(mesh.node_count(), 0);
+    for (const HoleSpec& hole : scenario.holes) {
+      const double outer =
+          mesh::radial_zone(hole.geometry, scenario.mesh.sizing, scenario.mesh.sizing.radial_radius).ring_radius.back();
+      for (std::size_t n = 0; n < mesh.node_count(); ++n)
+        if (std::hypot(mesh.x[n] - hole.geometry.x, mesh.y[n] - hole.geometry.y) <= outer * (1.0 + 1e-9)) pinned[n] = 1;
+    }
+  }
+  mesh::jitter_nodes(mesh, scenario.mesh.jitter, scenario.mesh.seed, mesh::default_jitter_angle_floor, pinned);
   return mesh;
 }
 

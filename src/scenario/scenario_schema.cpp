@@ -86,6 +86,14 @@ ParameterSchema make_schema() {
          "the rows of the mesh "
          "lattice. 0 <= jitter < 1; default 0.3 for a gmsh mesh with [fracture], else 0");
   s.declare({"mesh.seed", K::integer, D::dimensionless, "1", "random seed of the mesh jitter", {}});
+  text("mesh.pattern", "unstructured",
+       "unstructured: Gmsh's mesh everywhere; radial: an actinomorphic zone around every hole (rings of nodes on "
+       "straight radial rays, mesh/radial_pattern.hpp) out to radial_radius, never jittered, so that radial cracks open "
+       "along edges in pure mode I, as seed 001 meshes its holes; Gmsh's mesh beyond",
+       {"unstructured", "radial"});
+  number("mesh.radial_radius", D::length, std::nullopt,
+         "with pattern = radial: how far from each hole's centre the radial zone reaches (default: 10 diameters of the "
+         "largest hole)");
 
   number("rock.density", D::density, std::nullopt, "rock density ρ");
   number("rock.youngs_modulus", D::pressure, std::nullopt, "Young's modulus E");
