@@ -143,6 +143,7 @@ std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std
     };
     double wall_joint_length = 0.0;
     int wall_joints = 0;
+    std::vector<std::pair<double, double>> crack_radii;  // (midpoint radius, length) of the main cracks
     for (std::size_t j = 0; j < broken.size(); ++j) {
       const auto& s = joints.segment[j];
       if (on_wall[joints.vertices[j][0]] || on_wall[joints.vertices[j][1]])
@@ -150,6 +151,8 @@ std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std
       if (!broken[j] || components.find(joints.vertices[j][0]) != root) continue;
       ++reach.main_cracks;
       reach.main_crack_length += std::hypot(s[2] - s[0], s[3] - s[1]);
+      crack_radii.push_back({std::hypot(0.5 * (s[0] + s[2]) - hole.centre_x, 0.5 * (s[1] + s[3]) - hole.centre_y),
+                             std::hypot(s[2] - s[0], s[3] - s[1])});
       for (const Point p : {Point{s[0], s[1]}, Point{s[2], s[3]}}) {
         points.push_back(p);
         const double dx = p.x - hole.centre_x, dy = p.y - hole.centre_y, r = std::hypot(dx, dy);
@@ -169,6 +172,16 @@ std::vector<HoleReach> hole_reach(const JointLayout& joints, std::span<const std
       }
     }
     reach.equivalent_radius = std::sqrt(convex_hull_area(std::move(points)) / M_PI);
+    reach.radius_90 = hole.radius;
+    std::sort(crack_radii.begin(), crack_radii.end());
+    double cumulative = 0.0;
+    for (const auto& [radius, length] : crack_radii) {
+      cumulative += length;
+      if (cumulative >= 0.9 * reach.main_crack_length * (1.0 - 1e-12)) {
+        reach.radius_90 = std::max(hole.radius, radius);
+        break;
+      }
+    }
 
     // Crushed zone: rings one wall-element size wide, outwards while half the joint length is broken.
     reach.crushed_radius = hole.radius;

@@ -19,6 +19,10 @@
 ///    nearest other hole (unbounded for a single hole). At least the hole radius.
 ///  * Crushed-zone radius: the outer radius of the rings around the hole, one wall-element size
 ///    wide each, from the wall outwards, in which at least half of the joint length is broken.
+///  * Radius of 90 % of the cracks: the smallest r such that the main cracks whose midpoints lie
+///    within r of the centre hold at least 90 % of the main-crack length. Unlike the hull radius,
+///    which one long crack can set, it follows the bulk of the crack network (a robust companion
+///    for comparing meshes and runs).
 ///  * Crack rose: the main-crack length beyond the crushed zone in each of 12 sectors of 30°
 ///    around the hole (by the joint midpoint's polar angle, counter-clockwise from +x), and the
 ///    angular harmonics H_m = |Σ L_j e^{i m θ_j}| / Σ L_j over the same joints (θ_j each
@@ -63,6 +67,7 @@ struct HoleReach {
   double crushed_radius = 0.0;
   std::int64_t main_cracks = 0;    ///< broken joints connected to the wall
   double main_crack_length = 0.0;  ///< their total length [m]
+  double radius_90 = 0.0;          ///< radius holding 90 % of the main-crack length (the hole's radius without cracks) [m]
   static constexpr int sectors = 12;
   std::array<double, sectors> sector_length{};  ///< main-crack length beyond the crushed zone per 30° sector [m]
   double harmonic_2 = 0.0;                      ///< H_2 of those cracks [-]

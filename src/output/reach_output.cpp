@@ -74,7 +74,7 @@ nlohmann::json write_reach(const scenario::Scenario& scenario, const fdem::Solve
   if (!out) throw Error(ExitCode::failure, fmt::format("cannot write {}", file.string()));
   fmt::print(out.get(),
              "hole,x,y,radius,equivalent_radius,reach_plus_x,reach_minus_x,reach_plus_y,reach_minus_y,"
-             "crushed_radius,main_cracks,main_crack_length,axial_plus_x,axial_minus_x,axial_plus_y,axial_minus_y\n");
+             "crushed_radius,main_cracks,main_crack_length,axial_plus_x,axial_minus_x,axial_plus_y,axial_minus_y,radius_90\n");
   for (std::size_t h = 0; h < holes.size(); ++h) {
     const analysis::HoleReach& r = reach[h];
     result["holes"][scenario.holes[h].geometry.name] = {
@@ -84,6 +84,7 @@ nlohmann::json write_reach(const scenario::Scenario& scenario, const fdem::Solve
         {"crushed_radius", r.crushed_radius},
         {"main_cracks", r.main_cracks},
         {"main_crack_length", r.main_crack_length},
+        {"radius_90", r.radius_90},
         {"crack_rose",
          {{"sector_degrees", 360 / analysis::HoleReach::sectors},
           {"sector_length", r.sector_length},
@@ -91,10 +92,10 @@ nlohmann::json write_reach(const scenario::Scenario& scenario, const fdem::Solve
           {"harmonic_2_direction_degrees", r.harmonic_2_direction * 180.0 / M_PI},
           {"harmonic_6", r.harmonic_6}}}};
     fmt::print(out.get(),
-               "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n",
+               "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n",
                scenario.holes[h].geometry.name, holes[h].centre_x, holes[h].centre_y, holes[h].radius, r.equivalent_radius,
                r.reach_plus_x, r.reach_minus_x, r.reach_plus_y, r.reach_minus_y, r.crushed_radius, r.main_cracks,
-               r.main_crack_length, r.axial_plus_x, r.axial_minus_x, r.axial_plus_y, r.axial_minus_y);
+               r.main_crack_length, r.axial_plus_x, r.axial_minus_x, r.axial_plus_y, r.axial_minus_y, r.radius_90);
   }
   for (std::size_t s = 0; s < surfaces.size(); ++s) result["free_surfaces"][surface_names[s]] = {{"damage_depth", depth[s]}};
   return result;

@@ -64,6 +64,8 @@ TEST(FractureReach, FourRadialCracks) {
   EXPECT_EQ(reach[0].main_cracks, 4 * length);
   EXPECT_NEAR(reach[0].main_crack_length, 4 * length * ring_width, 1e-12);
   EXPECT_NEAR(reach[0].crushed_radius, hole_radius, 1e-12) << "four cracks in sixteen directions crush nothing";
+  // 90 % of the 80 equal joints is the 18th ring of joints out, midpoint a + 17.5 Δ.
+  EXPECT_NEAR(reach[0].radius_90, hole_radius + 17.5 * ring_width, 1e-12);
 }
 
 TEST(FractureReach, NoCracksMeasureTheHole) {
@@ -73,6 +75,7 @@ TEST(FractureReach, NoCracksMeasureTheHole) {
   EXPECT_NEAR(reach[0].equivalent_radius, hole_radius * std::sqrt(32.0 * std::sin(2.0 * M_PI / 64.0) / M_PI), 1e-12);
   EXPECT_EQ(reach[0].main_cracks, 0);
   EXPECT_EQ(reach[0].crushed_radius, hole_radius);
+  EXPECT_EQ(reach[0].radius_90, hole_radius);
 }
 
 TEST(FractureReach, CrushedZoneIsTheBrokenRings) {
