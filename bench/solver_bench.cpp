@@ -115,7 +115,17 @@ void BlastDisc9kFragmented(benchmark::State& state) {
   break_disc(*solver);
   const double broken_before = static_cast<double>(solver->joints().breaks.size());
   const auto searches_before = solver->contact_search()->search_count();
+  const fdem::Solver::PhaseTimes before = solver->phase_times();
   for (auto _ : state) solver->step();
+  // Where a step's time goes [µs per step].
+  const fdem::Solver::PhaseTimes& after = solver->phase_times();
+  const double per_step = 1e6 / static_cast<double>(state.iterations());
+  state.counters["us_triangles"] = (after.triangles - before.triangles) * per_step;
+  state.counters["us_joints"] = (after.joints - before.joints) * per_step;
+  state.counters["us_contact_search"] = (after.contact_search - before.contact_search) * per_step;
+  state.counters["us_contact_forces"] = (after.contact_forces - before.contact_forces) * per_step;
+  state.counters["us_integrate"] = (after.integrate - before.integrate) * per_step;
+  state.counters["us_other"] = (after.other + after.gas - before.other - before.gas) * per_step;
   state.counters["searches"] = static_cast<double>(solver->contact_search()->search_count() - searches_before);
   const double triangles = static_cast<double>(solver->triangles().size());
   state.counters["triangles"] = triangles;

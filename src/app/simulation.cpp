@@ -357,6 +357,15 @@ void run_fdem(const scenario::Scenario& scenario, const RunOptions& options, cor
         {"snapshots", run.snapshots()},
         {"triangle_steps_per_second",
          wall > 0.0 ? static_cast<double>(solver.step_count()) * static_cast<double>(solver.triangles().size()) / wall : 0.0}};
+    // Where this process's wall time went (a resumed run counts from its resumption).
+    const fdem::Solver::PhaseTimes& phases = solver.phase_times();
+    json["run"]["phase_seconds"] = {{"gas", phases.gas},
+                                    {"triangles", phases.triangles},
+                                    {"joints", phases.joints},
+                                    {"contact_search", phases.contact_search},
+                                    {"contact_forces", phases.contact_forces},
+                                    {"integrate", phases.integrate},
+                                    {"other", phases.other}};
     if (run.stop_reason()) json["run"]["stopped_by"] = run.stop_reason();
     json["run"]["stop_at_arrest"] = scenario.run.stop_at_arrest;
     const fdem::Energies& energies = solver.energies();

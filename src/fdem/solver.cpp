@@ -263,17 +263,25 @@ void Solver::step() {
       initial_kinetic_ += 0.5 * nodes_.mass[i] * (nodes_.vx[i] * nodes_.vx[i] + nodes_.vy[i] * nodes_.vy[i]);
     started_ = true;
   }
+  double clock = omp_get_wtime();
+  auto lap = [&clock](double& phase) {
+    const double now = omp_get_wtime();
+    phase += now - clock;
+    clock = now;
+  };
   update_gas();
+  lap(phase_times_.gas);
   apply_external_loads();
   save_velocities(energy_step);
 
   double damping_power = 0.0;
   bool with_contact = false;
-  const double strain = assemble_forces(energy_step, damping_power, with_contact);
+  const double strain = assemble_forces(energy_step, damping_power, with_contact, clock);
   double joint_stored = 0.0;
   if (energy_step && !joints_.nodes.empty()) joint_stored = joint_stored_energy_;
 
   const bool runaway = integrate_nodes(dt, with_contact);
+  lap(phase_times_.integrate);
   const double body_power = apply_boundary_velocities(dt, damping_power);
   const BoundaryPower power = boundary_power(body_power);
   if (energy_step) record_energies(dt, strain, joint_stored, damping_power, power);
@@ -282,6 +290,7 @@ void Solver::step() {
   absorbed_total_ += 0.5 * dt * (power.absorbed_before + power.absorbed_after);
   time_ += dt;
   ++step_count_;
+  lap(phase_times_.other);
   if (runaway) report_blow_up();
 }
 
@@ -305,18 +314,27 @@ void Solver::save_velocities(bool energy_step) {
   }
 }
 
-double Solver::assemble_forces(bool energy_step, double& damping_power, bool& with_contact) {
+double Solver::assemble_forces(bool energy_step, double& damping_power, bool& with_contact, double& clock) {
+  auto lap = [&clock](double& phase) {
+    const double now = omp_get_wtime();
+    phase += now - clock;
+    clock = now;
+  };
+  lap(phase_times_.other);
   const bool damped = setup_.damping_ratio > 0.0;
   const double strain = damped ? (owned_nodes_ ? triangle_loop<true, true>(energy_step, damping_power)
                                                : triangle_loop<true, false>(energy_step, damping_power))
                                : (owned_nodes_ ? triangle_loop<false, true>(energy_step, damping_power)
                                                : triangle_loop<false, false>(energy_step, damping_power));
+  lap(phase_times_.triangles);
   const std::size_t breaks_before = joints_.breaks.size();
   if (!joints_.nodes.empty()) joint_dissipated_ += joint_loop(step_count_, time_);
+  lap(phase_times_.joints);
   with_contact = false;
   if (contact_search_) {
     contact_after_breaks(breaks_before);
     contact_search_->update(nodes_.x, nodes_.y, triangles_, contact_active_);
+    lap(phase_times_.contact_search);
     with_contact = !contact_search_->pair_list().pairs.empty();
     if (with_contact) {
       contact_forces_.accumulate(nodes_.x, nodes_.y, nodes_.vx, nodes_.vy, triangles_, contact_search_->pair_list(),
@@ -326,6 +344,7 @@ double Solver::assemble_forces(bool energy_step, double& damping_power, bool& wi
       joint_dissipated_ -= contact_forces_.energies().handed_over;
     }
     if (gas_ && add_gas_forces()) with_contact = true;  // crack-face gas forces ride on the contact arrays
+    lap(phase_times_.contact_forces);
   }
   return strain;
 }

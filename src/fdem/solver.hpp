@@ -103,6 +103,12 @@ public:
 
   double time() const { return time_; }
   std::int64_t step_count() const { return step_count_; }
+  /// Wall time spent in each phase of step() so far [s] (omp_get_wtime; for benchmarks and the
+  /// run summary): where a step's time goes, and what threads do to each part.
+  struct PhaseTimes {
+    double gas = 0.0, triangles = 0.0, joints = 0.0, contact_search = 0.0, contact_forces = 0.0, integrate = 0.0, other = 0.0;
+  };
+  const PhaseTimes& phase_times() const { return phase_times_; }
   const NodeArrays& nodes() const { return nodes_; }
   NodeArrays& nodes() { return nodes_; }
   const std::vector<std::array<std::int32_t, 3>>& triangles() const { return triangles_; }
@@ -187,7 +193,8 @@ private:
   /// Keeps v^{n−½} of the loaded, dashpot and statically loaded nodes (and of all nodes on an energy step).
   void save_velocities(bool energy_step);
   /// Triangle, joint, contact and crack-face gas forces; returns the strain energy (on an energy step).
-  double assemble_forces(bool energy_step, double& damping_power, bool& with_contact);
+  /// Adds each part's wall time to phase_times_, `clock` being the time the last phase ended.
+  double assemble_forces(bool energy_step, double& damping_power, bool& with_contact, double& clock);
   /// Sets a node's velocity and moves its position by Δt times the velocity change.
   void set_velocity(std::int32_t node, double new_vx, double new_vy);
   /// Loads, static forces, relaxation damping, dashpots, constraints and kinematic bodies on the
@@ -283,6 +290,7 @@ private:
   double time_step_ = 0.0;
   double time_ = 0.0;
   std::int64_t step_count_ = 0;
+  PhaseTimes phase_times_;
   double speed_limit_squared_ = 0.0;
   bool energy_requested_ = false;
   double work_total_ = 0.0, absorbed_total_ = 0.0;  ///< cumulative to the end of the last step

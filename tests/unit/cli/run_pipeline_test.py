@@ -169,7 +169,7 @@ class PipelineTest(unittest.TestCase):
         summary = self.resume_matches_whole_run(
             ROOT / "tests" / "regression" / "blast_fracture" / "scenario.toml", ['run.end_time="0.5 ms"'],
             ("energy.csv", "probes.csv", "fragments.csv", "holes.csv", "passing.csv", "fields.pvd"),
-            (("run", "wall_seconds"), ("run", "triangle_steps_per_second")), "fields")
+            (("run", "wall_seconds"), ("run", "triangle_steps_per_second"), ("run", "phase_seconds")), "fields")
         self.assertGreater(summary["fracture"]["broken_joints"], 0)
 
     def test_interrupted_bonded_particle_run_resumes_bit_identically(self):
