@@ -20,8 +20,6 @@
 namespace brisance::mesh {
 namespace {
 
-/// Element size grows by this fraction of the distance from a hole wall (about 15 % per element).
-constexpr double size_growth_rate = 0.15;
 /// Estimated triangle count above which a request is taken for a unit mistake, not a mesh.
 constexpr double max_estimated_triangles = 5.0e7;
 

@@ -25,6 +25,10 @@ struct Hole {
   double diameter = 0.0;    ///< [m]
 };
 
+/// Growth of a graded mesh's element size per metre of distance from a hole wall (about 15 % per
+/// element): Gmsh's size field and the radial zones' ring doubling both use it.
+inline constexpr double size_growth_rate = 0.15;
+
 /// Element sizes: `size_at_holes` on hole walls, growing with distance to `size_max`.
 struct MeshSizing {
   double size_at_holes = 0.0;  ///< [m]

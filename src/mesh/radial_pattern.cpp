@@ -12,8 +12,6 @@
 namespace brisance::mesh {
 namespace {
 
-/// Growth of the unstructured mesh's size with distance from a wall (gmsh_mesher.cpp's rate).
-constexpr double size_growth_rate = 0.15;
 /// A ring's spacing above this multiple of the graded size doubles the next ring's node count.
 constexpr double doubling_threshold = 1.4;
 
