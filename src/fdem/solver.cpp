@@ -263,12 +263,7 @@ void Solver::step() {
       initial_kinetic_ += 0.5 * nodes_.mass[i] * (nodes_.vx[i] * nodes_.vx[i] + nodes_.vy[i] * nodes_.vy[i]);
     started_ = true;
   }
-  double clock = omp_get_wtime();
-  auto lap = [&clock](double& phase) {
-    const double now = omp_get_wtime();
-    phase += now - clock;
-    clock = now;
-  };
+  phase_clock_ = omp_get_wtime();
   update_gas();
   lap(phase_times_.gas);
   apply_external_loads();
@@ -276,7 +271,7 @@ void Solver::step() {
 
   double damping_power = 0.0;
   bool with_contact = false;
-  const double strain = assemble_forces(energy_step, damping_power, with_contact, clock);
+  const double strain = assemble_forces(energy_step, damping_power, with_contact);
   double joint_stored = 0.0;
   if (energy_step && !joints_.nodes.empty()) joint_stored = joint_stored_energy_;
 
@@ -314,12 +309,13 @@ void Solver::save_velocities(bool energy_step) {
   }
 }
 
-double Solver::assemble_forces(bool energy_step, double& damping_power, bool& with_contact, double& clock) {
-  auto lap = [&clock](double& phase) {
-    const double now = omp_get_wtime();
-    phase += now - clock;
-    clock = now;
-  };
+void Solver::lap(double& phase) {
+  const double now = omp_get_wtime();
+  phase += now - phase_clock_;
+  phase_clock_ = now;
+}
+
+double Solver::assemble_forces(bool energy_step, double& damping_power, bool& with_contact) {
   lap(phase_times_.other);
   const bool damped = setup_.damping_ratio > 0.0;
   const double strain = damped ? (owned_nodes_ ? triangle_loop<true, true>(energy_step, damping_power)

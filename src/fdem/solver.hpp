@@ -193,8 +193,10 @@ private:
   /// Keeps v^{n−½} of the loaded, dashpot and statically loaded nodes (and of all nodes on an energy step).
   void save_velocities(bool energy_step);
   /// Triangle, joint, contact and crack-face gas forces; returns the strain energy (on an energy step).
-  /// Adds each part's wall time to phase_times_, `clock` being the time the last phase ended.
-  double assemble_forces(bool energy_step, double& damping_power, bool& with_contact, double& clock);
+  /// Adds each part's wall time to phase_times_ (lap).
+  double assemble_forces(bool energy_step, double& damping_power, bool& with_contact);
+  /// Adds the wall time since the last lap (or the step's start) to `phase`.
+  void lap(double& phase);
   /// Sets a node's velocity and moves its position by Δt times the velocity change.
   void set_velocity(std::int32_t node, double new_vx, double new_vy);
   /// Loads, static forces, relaxation damping, dashpots, constraints and kinematic bodies on the
@@ -291,6 +293,7 @@ private:
   double time_ = 0.0;
   std::int64_t step_count_ = 0;
   PhaseTimes phase_times_;
+  double phase_clock_ = 0.0;  ///< omp_get_wtime() at the end of the last timed phase [s]
   double speed_limit_squared_ = 0.0;
   bool energy_requested_ = false;
   double work_total_ = 0.0, absorbed_total_ = 0.0;  ///< cumulative to the end of the last step
