@@ -106,6 +106,19 @@ std::int64_t break_disc(fdem::Solver& solver) {
   return steps;
 }
 
+/// Where a step's time went between two readings of Solver::phase_times [µs per step].
+void report_phases(benchmark::State& state, const fdem::Solver::PhaseTimes& before, const fdem::Solver::PhaseTimes& after,
+                   double steps) {
+  const double per_step = 1e6 / steps;
+  state.counters["us_triangles"] = (after.triangles - before.triangles) * per_step;
+  state.counters["us_joints"] = (after.joints - before.joints) * per_step;
+  state.counters["us_contact_search"] = (after.contact_search - before.contact_search) * per_step;
+  state.counters["us_contact_forces"] = (after.contact_forces - before.contact_forces) * per_step;
+  state.counters["us_integrate"] = (after.integrate - before.integrate) * per_step;
+  state.counters["us_other"] = (after.other + after.gas - before.other - before.gas) * per_step;
+  state.counters["us_wait"] = (after.wait - before.wait) * per_step;
+}
+
 /// Steps of the fragmented disc, from the same state in every repetition: the disc is blasted
 /// again (untimed) until 2,700 joints have broken, then 200 steps are timed. Timing a state that
 /// keeps fragmenting while the benchmark runs would make the figure depend on how long it ran.
@@ -117,15 +130,7 @@ void BlastDisc9kFragmented(benchmark::State& state) {
   const auto searches_before = solver->contact_search()->search_count();
   const fdem::Solver::PhaseTimes before = solver->phase_times();
   for (auto _ : state) solver->step();
-  // Where a step's time goes [µs per step].
-  const fdem::Solver::PhaseTimes& after = solver->phase_times();
-  const double per_step = 1e6 / static_cast<double>(state.iterations());
-  state.counters["us_triangles"] = (after.triangles - before.triangles) * per_step;
-  state.counters["us_joints"] = (after.joints - before.joints) * per_step;
-  state.counters["us_contact_search"] = (after.contact_search - before.contact_search) * per_step;
-  state.counters["us_contact_forces"] = (after.contact_forces - before.contact_forces) * per_step;
-  state.counters["us_integrate"] = (after.integrate - before.integrate) * per_step;
-  state.counters["us_other"] = (after.other + after.gas - before.other - before.gas) * per_step;
+  report_phases(state, before, solver->phase_times(), static_cast<double>(state.iterations()));
   state.counters["searches"] = static_cast<double>(solver->contact_search()->search_count() - searches_before);
   const double triangles = static_cast<double>(solver->triangles().size());
   state.counters["triangles"] = triangles;
@@ -189,13 +194,26 @@ BENCHMARK(NarrowPhaseBlastPairs)->UseRealTime()->Unit(benchmark::kMillisecond);
 void BlastDisc9kRun(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   double triangle_steps = 0.0;
+  fdem::Solver::PhaseTimes phases;
+  double total_steps = 0.0, searches = 0.0, pairs = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     auto solver = blast_disc();
     state.ResumeTiming();
     const std::int64_t steps = break_disc(*solver);
     triangle_steps += static_cast<double>(steps) * static_cast<double>(solver->triangles().size());
+    total_steps += static_cast<double>(steps);
+    searches += static_cast<double>(solver->contact_search()->search_count());
+    pairs += static_cast<double>(solver->contact_search()->pair_list().pairs.size());
+    const fdem::Solver::PhaseTimes& times = solver->phase_times();
+    phases.triangles += times.triangles, phases.joints += times.joints, phases.contact_search += times.contact_search;
+    phases.contact_forces += times.contact_forces, phases.integrate += times.integrate;
+    phases.other += times.other, phases.gas += times.gas, phases.wait += times.wait;
   }
+  report_phases(state, fdem::Solver::PhaseTimes{}, phases, total_steps);
+  state.counters["steps"] = total_steps / static_cast<double>(state.iterations());
+  state.counters["searches"] = searches / static_cast<double>(state.iterations());
+  state.counters["contact_pairs"] = pairs / static_cast<double>(state.iterations());
   state.counters["triangle_steps_per_second"] = benchmark::Counter(triangle_steps, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BlastDisc9kRun)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -365,7 +365,8 @@ void run_fdem(const scenario::Scenario& scenario, const RunOptions& options, cor
                                     {"contact_search", phases.contact_search},
                                     {"contact_forces", phases.contact_forces},
                                     {"integrate", phases.integrate},
-                                    {"other", phases.other}};
+                                    {"other", phases.other},
+                                    {"wait", phases.wait}};
     if (run.stop_reason()) json["run"]["stopped_by"] = run.stop_reason();
     json["run"]["stop_at_arrest"] = scenario.run.stop_at_arrest;
     const fdem::Energies& energies = solver.energies();

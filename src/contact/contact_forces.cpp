@@ -184,84 +184,61 @@ void ContactForces::build_slot_table(const ContactPairList& pairs, std::span<con
   slot_node_count_ = node_count;
 }
 
-void ContactForces::accumulate(std::span<const double> x, std::span<const double> y, std::span<const double> vx,
-                               std::span<const double> vy, std::span<const std::array<std::int32_t, 3>> triangles,
-                               ContactPairList& pairs, const ContactParameters& parameters, double time_step,
-                               std::span<double> fx, std::span<double> fy) {
+void ContactForces::prepare(std::span<const double> x, std::span<const double> y, std::span<const double> vx,
+                            std::span<const double> vy, std::span<const std::array<std::int32_t, 3>> triangles,
+                            ContactPairList& pairs, const ContactParameters& parameters, double time_step, std::span<double> fx,
+                            std::span<double> fy) {
   const std::size_t node_count = x.size();
   if (y.size() != node_count || vx.size() != node_count || vy.size() != node_count || fx.size() != node_count ||
       fy.size() != node_count)
-    throw std::invalid_argument("ContactForces::accumulate: node arrays differ in size");
+    throw std::invalid_argument("ContactForces: node arrays differ in size");
   // A list assembled by hand (not by ContactSearch) gets settled pairs with no history.
   pairs.tangential_force.resize(pairs.pairs.size(), 0.0);
   pairs.energy_offset.resize(pairs.pairs.size(), 0.0);
   pairs.start.resize(pairs.pairs.size(), PairStart::settled);
-
-  const NodeView nodes{x.data(), y.data(), vx.data(), vy.data()};
-  const LawConstants law{parameters.penalty, std::tan(parameters.friction_angle), parameters.tangential_stiffness(), time_step};
-  const TrianglePair* __restrict pair_ids = pairs.pairs.data();
-  const std::array<std::int32_t, 3>* __restrict corners = triangles.data();
-  double* __restrict history = pairs.tangential_force.data();
-  double* __restrict energy_offsets = pairs.energy_offset.data();
-  PairStart* __restrict starts = pairs.start.data();
   const auto pair_count = static_cast<std::int64_t>(pairs.pairs.size());
   const core::FixedChunks chunks(pair_count, chunk_pairs);
   // The energies are summed per chunk of pairs and the chunks in order (core/parallel.hpp), so
   // that they are the same on any thread count.
   chunk_sums_.assign(static_cast<std::size_t>(chunks.chunk_count()), ChunkSums{});
+  if (strategy_ == AssemblyStrategy::ordered_scatter) {
+    pair_fx_.resize(static_cast<std::size_t>(6 * pair_count));
+    pair_fy_.resize(static_cast<std::size_t>(6 * pair_count));
+    pair_active_.resize(static_cast<std::size_t>(pair_count));
+    chunk_nodes_.resize(static_cast<std::size_t>(chunks.chunk_count()));
+  }
+  pass_ = Pass{x.data(),
+               y.data(),
+               vx.data(),
+               vy.data(),
+               triangles.data(),
+               &pairs,
+               parameters.penalty,
+               std::tan(parameters.friction_angle),
+               parameters.tangential_stiffness(),
+               time_step,
+               fx.data(),
+               fy.data(),
+               node_count};
+}
+
+void ContactForces::evaluate_share() {
+  if (strategy_ != AssemblyStrategy::ordered_scatter)
+    throw std::logic_error("ContactForces::evaluate_share: ordered_scatter only");
+  const NodeView nodes{pass_.x, pass_.y, pass_.vx, pass_.vy};
+  const LawConstants law{pass_.penalty, pass_.friction_coefficient, pass_.tangential_stiffness, pass_.time_step};
+  ContactPairList& pairs = *pass_.pairs;
+  const TrianglePair* __restrict pair_ids = pairs.pairs.data();
+  const std::array<std::int32_t, 3>* __restrict corners = pass_.triangles;
+  double* __restrict history = pairs.tangential_force.data();
+  double* __restrict energy_offsets = pairs.energy_offset.data();
+  PairStart* __restrict starts = pairs.start.data();
+  const core::FixedChunks chunks(static_cast<std::int64_t>(pairs.pairs.size()), chunk_pairs);
   ChunkSums* __restrict chunk_sums = chunk_sums_.data();
-
-  // Threads only pay off beyond a few thousand pairs (waking a team costs microseconds).
-  const bool parallel = pair_count >= minimum_parallel_pairs && omp_get_max_threads() > 1;
-
-  if (strategy_ == AssemblyStrategy::pair_slots) {
-    if (slot_list_ != &pairs || slot_generation_ != pairs.generation || slot_pair_count_ != pairs.pairs.size() ||
-        slot_node_count_ != node_count)
-      build_slot_table(pairs, triangles, node_count);
-    double* __restrict slot_x = slot_fx_.data();
-    double* __restrict slot_y = slot_fy_.data();
-#pragma omp parallel for if (parallel) schedule(dynamic)
-    for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk) {
-      const std::int64_t begin = chunks.begin(chunk), end = chunks.end(chunk);
-      std::fill(slot_x + 6 * begin, slot_x + 6 * end, 0.0);  // pairs that do not touch keep zero
-      std::fill(slot_y + 6 * begin, slot_y + 6 * end, 0.0);
-      ChunkSums sums;
-      evaluate_chunk(begin, end, nodes, pair_ids, corners, law, history, energy_offsets, starts,
-                     [&](std::int64_t p, const auto&, const auto&, const PairForces& forces) {
-                       for (int k = 0; k < 3; ++k) {
-                         slot_x[6 * p + k] = forces.on_a[k].x;
-                         slot_y[6 * p + k] = forces.on_a[k].y;
-                         slot_x[6 * p + 3 + k] = forces.on_b[k].x;
-                         slot_y[6 * p + 3 + k] = forces.on_b[k].y;
-                       }
-                       sums.normal_energy += forces.normal_energy;
-                       sums.tangential_energy += forces.tangential_energy;
-                       sums.dissipated += forces.dissipated;
-                       sums.handed_over += forces.handed_over;
-                       sums.active += forces.active ? 1 : 0;
-                     });
-      chunk_sums[chunk] = sums;
-    }
-    const std::int32_t* __restrict gather_nodes = gather_nodes_.data();
-    const std::int32_t* __restrict offsets = gather_offsets_.data();
-    const std::int32_t* __restrict slots = gather_slots_.data();
-    const auto gather_count = static_cast<std::int64_t>(gather_nodes_.size());
-    double* __restrict out_x = fx.data();
-    double* __restrict out_y = fy.data();
-#pragma omp parallel for if (parallel) schedule(static)
-    for (std::int64_t g = 0; g < gather_count; ++g) {
-      double sum_x = 0.0, sum_y = 0.0;
-      for (std::int32_t s = offsets[g]; s < offsets[g + 1]; ++s) {
-        sum_x += slot_x[slots[s]];
-        sum_y += slot_y[slots[s]];
-      }
-      out_x[gather_nodes[g]] += sum_x;
-      out_y[gather_nodes[g]] += sum_y;
-    }
-  } else if (!parallel) {
+  if (omp_get_num_threads() == 1) {
     // Ordered scatter on one thread: each touching pair's forces straight into fx, fy, in pair order.
-    double* __restrict out_x = fx.data();
-    double* __restrict out_y = fy.data();
+    double* __restrict out_x = pass_.fx;
+    double* __restrict out_y = pass_.fy;
     for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk) {
       ChunkSums sums;
       evaluate_chunk(chunks.begin(chunk), chunks.end(chunk), nodes, pair_ids, corners, law, history, energy_offsets, starts,
@@ -278,67 +255,138 @@ void ContactForces::accumulate(std::span<const double> x, std::span<const double
                      });
       chunk_sums[chunk] = sums;
     }
-  } else {
-    // Ordered scatter on several threads: the chunks' pair forces go to per-pair slots; then each
-    // thread walks all the touching pairs in pair order and adds those that land on its own
-    // range of nodes. Every node gets the same additions in the same order as on one thread.
-    pair_fx_.resize(static_cast<std::size_t>(6 * pair_count));
-    pair_fy_.resize(static_cast<std::size_t>(6 * pair_count));
-    pair_active_.resize(static_cast<std::size_t>(pair_count));
-    chunk_nodes_.resize(static_cast<std::size_t>(chunks.chunk_count()));
-    std::array<std::int32_t, 2>* __restrict chunk_nodes = chunk_nodes_.data();
-    double* __restrict pair_x = pair_fx_.data();
-    double* __restrict pair_y = pair_fy_.data();
-    std::uint8_t* __restrict pair_active = pair_active_.data();
-    double* __restrict out_x = fx.data();
-    double* __restrict out_y = fy.data();
-    const auto node_total = static_cast<std::int64_t>(node_count);
-#pragma omp parallel
-    {
-#pragma omp for schedule(static, 1)
-      for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk) {
-        const std::int64_t begin = chunks.begin(chunk), end = chunks.end(chunk);
-        std::fill(pair_active + begin, pair_active + end, std::uint8_t{0});
-        ChunkSums sums;
-        std::int32_t lowest = std::numeric_limits<std::int32_t>::max(), highest = -1;
-        evaluate_chunk(begin, end, nodes, pair_ids, corners, law, history, energy_offsets, starts,
-                       [&](std::int64_t p, const auto& a_nodes, const auto& b_nodes, const PairForces& forces) {
-                         sums.handed_over += forces.handed_over;
-                         if (!forces.active) return;
-                         pair_active[p] = 1;
-                         for (int k = 0; k < 3; ++k) {
-                           pair_x[6 * p + k] = forces.on_a[k].x;
-                           pair_y[6 * p + k] = forces.on_a[k].y;
-                           pair_x[6 * p + 3 + k] = forces.on_b[k].x;
-                           pair_y[6 * p + 3 + k] = forces.on_b[k].y;
-                           lowest = std::min({lowest, a_nodes[k], b_nodes[k]});
-                           highest = std::max({highest, a_nodes[k], b_nodes[k]});
-                         }
-                         sums.add_active(forces);
-                       });
-        chunk_sums[chunk] = sums;
-        chunk_nodes[chunk] = {lowest, highest};
-      }
-      // The implicit barrier above makes every slot complete before the scatter. A thread skips
-      // the chunks that touch none of its nodes: with the nodes numbered along a space-filling
-      // curve, most chunks lie within one thread's range.
-      const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-      const std::int64_t first_node = node_total * thread / threads, end_node = node_total * (thread + 1) / threads;
-      for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk)
-        if (chunk_nodes[chunk][1] >= first_node && chunk_nodes[chunk][0] < end_node)
-          scatter_owned_nodes(chunks.begin(chunk), chunks.end(chunk), pair_ids, corners, pair_active, pair_x, pair_y, first_node,
-                              end_node, out_x, out_y);
-    }
+    return;
   }
+  // On several threads the chunks' pair forces go to per-pair slots, scattered by scatter_share.
+  // Dynamic: the chunks cost very different amounts (half their pairs touch, unpredictably), and
+  // in a step's region they also even out what the threads did before.
+  std::array<std::int32_t, 2>* __restrict chunk_nodes = chunk_nodes_.data();
+  double* __restrict pair_x = pair_fx_.data();
+  double* __restrict pair_y = pair_fy_.data();
+  std::uint8_t* __restrict pair_active = pair_active_.data();
+#pragma omp for schedule(dynamic) nowait
+  for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk) {
+    const std::int64_t begin = chunks.begin(chunk), end = chunks.end(chunk);
+    std::fill(pair_active + begin, pair_active + end, std::uint8_t{0});
+    ChunkSums sums;
+    std::int32_t lowest = std::numeric_limits<std::int32_t>::max(), highest = -1;
+    evaluate_chunk(begin, end, nodes, pair_ids, corners, law, history, energy_offsets, starts,
+                   [&](std::int64_t p, const auto& a_nodes, const auto& b_nodes, const PairForces& forces) {
+                     sums.handed_over += forces.handed_over;
+                     if (!forces.active) return;
+                     pair_active[p] = 1;
+                     for (int k = 0; k < 3; ++k) {
+                       pair_x[6 * p + k] = forces.on_a[k].x;
+                       pair_y[6 * p + k] = forces.on_a[k].y;
+                       pair_x[6 * p + 3 + k] = forces.on_b[k].x;
+                       pair_y[6 * p + 3 + k] = forces.on_b[k].y;
+                       lowest = std::min({lowest, a_nodes[k], b_nodes[k]});
+                       highest = std::max({highest, a_nodes[k], b_nodes[k]});
+                     }
+                     sums.add_active(forces);
+                   });
+    chunk_sums[chunk] = sums;
+    chunk_nodes[chunk] = {lowest, highest};
+  }
+}
+
+void ContactForces::scatter_share(std::int64_t first_node, std::int64_t end_node) {
+  if (omp_get_num_threads() == 1) return;  // evaluate_share added the forces already
+  // A thread skips the chunks that touch none of its nodes: with the nodes numbered along a
+  // space-filling curve, most chunks lie within one thread's range.
+  const ContactPairList& pairs = *pass_.pairs;
+  const core::FixedChunks chunks(static_cast<std::int64_t>(pairs.pairs.size()), chunk_pairs);
+  for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk)
+    if (chunk_nodes_[chunk][1] >= first_node && chunk_nodes_[chunk][0] < end_node)
+      scatter_owned_nodes(chunks.begin(chunk), chunks.end(chunk), pairs.pairs.data(), pass_.triangles, pair_active_.data(),
+                          pair_fx_.data(), pair_fy_.data(), first_node, end_node, pass_.fx, pass_.fy);
+}
+
+void ContactForces::finish() {
   const ChunkSums total = core::ordered_sum(chunk_sums_);
-  const double normal_energy = total.normal_energy, tangential_energy = total.tangential_energy;
-  const double dissipated = total.dissipated, handed_over = total.handed_over;
-  const std::int64_t active = total.active;
-  energies_.normal_elastic = normal_energy;
-  energies_.tangential_elastic = tangential_energy;
-  energies_.frictional_dissipation += dissipated;
-  energies_.handed_over = handed_over;
-  energies_.active_pairs = active;
+  energies_.normal_elastic = total.normal_energy;
+  energies_.tangential_elastic = total.tangential_energy;
+  energies_.frictional_dissipation += total.dissipated;
+  energies_.handed_over = total.handed_over;
+  energies_.active_pairs = total.active;
+  pass_ = Pass{};
+}
+
+void ContactForces::accumulate(std::span<const double> x, std::span<const double> y, std::span<const double> vx,
+                               std::span<const double> vy, std::span<const std::array<std::int32_t, 3>> triangles,
+                               ContactPairList& pairs, const ContactParameters& parameters, double time_step,
+                               std::span<double> fx, std::span<double> fy) {
+  prepare(x, y, vx, vy, triangles, pairs, parameters, time_step, fx, fy);
+  const auto pair_count = static_cast<std::int64_t>(pairs.pairs.size());
+  // Threads only pay off beyond a few thousand pairs (waking a team costs microseconds).
+  const bool parallel = pair_count >= minimum_parallel_pairs && omp_get_max_threads() > 1;
+  if (strategy_ == AssemblyStrategy::ordered_scatter) {
+#pragma omp parallel if (parallel)
+    {
+      evaluate_share();
+      // Every slot complete before the scatter.
+#pragma omp barrier
+      const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+      const auto node_total = static_cast<std::int64_t>(x.size());
+      scatter_share(node_total * thread / threads, node_total * (thread + 1) / threads);
+    }
+    finish();
+    return;
+  }
+  const std::size_t node_count = x.size();
+  const NodeView nodes{x.data(), y.data(), vx.data(), vy.data()};
+  const TrianglePair* __restrict pair_ids = pairs.pairs.data();
+  const std::array<std::int32_t, 3>* __restrict corners = triangles.data();
+  double* __restrict history = pairs.tangential_force.data();
+  double* __restrict energy_offsets = pairs.energy_offset.data();
+  PairStart* __restrict starts = pairs.start.data();
+  const core::FixedChunks chunks(pair_count, chunk_pairs);
+  ChunkSums* __restrict chunk_sums = chunk_sums_.data();
+  const LawConstants law{pass_.penalty, pass_.friction_coefficient, pass_.tangential_stiffness, pass_.time_step};
+  if (slot_list_ != &pairs || slot_generation_ != pairs.generation || slot_pair_count_ != pairs.pairs.size() ||
+      slot_node_count_ != node_count)
+    build_slot_table(pairs, triangles, node_count);
+  double* __restrict slot_x = slot_fx_.data();
+  double* __restrict slot_y = slot_fy_.data();
+#pragma omp parallel for if (parallel) schedule(dynamic)
+  for (std::int64_t chunk = 0; chunk < chunks.chunk_count(); ++chunk) {
+    const std::int64_t begin = chunks.begin(chunk), end = chunks.end(chunk);
+    std::fill(slot_x + 6 * begin, slot_x + 6 * end, 0.0);  // pairs that do not touch keep zero
+    std::fill(slot_y + 6 * begin, slot_y + 6 * end, 0.0);
+    ChunkSums sums;
+    evaluate_chunk(begin, end, nodes, pair_ids, corners, law, history, energy_offsets, starts,
+                   [&](std::int64_t p, const auto&, const auto&, const PairForces& forces) {
+                     for (int k = 0; k < 3; ++k) {
+                       slot_x[6 * p + k] = forces.on_a[k].x;
+                       slot_y[6 * p + k] = forces.on_a[k].y;
+                       slot_x[6 * p + 3 + k] = forces.on_b[k].x;
+                       slot_y[6 * p + 3 + k] = forces.on_b[k].y;
+                     }
+                     sums.normal_energy += forces.normal_energy;
+                     sums.tangential_energy += forces.tangential_energy;
+                     sums.dissipated += forces.dissipated;
+                     sums.handed_over += forces.handed_over;
+                     sums.active += forces.active ? 1 : 0;
+                   });
+    chunk_sums[chunk] = sums;
+  }
+  const std::int32_t* __restrict gather_nodes = gather_nodes_.data();
+  const std::int32_t* __restrict offsets = gather_offsets_.data();
+  const std::int32_t* __restrict slots = gather_slots_.data();
+  const auto gather_count = static_cast<std::int64_t>(gather_nodes_.size());
+  double* __restrict out_x = fx.data();
+  double* __restrict out_y = fy.data();
+#pragma omp parallel for if (parallel) schedule(static)
+  for (std::int64_t g = 0; g < gather_count; ++g) {
+    double sum_x = 0.0, sum_y = 0.0;
+    for (std::int32_t s = offsets[g]; s < offsets[g + 1]; ++s) {
+      sum_x += slot_x[slots[s]];
+      sum_y += slot_y[slots[s]];
+    }
+    out_x[gather_nodes[g]] += sum_x;
+    out_y[gather_nodes[g]] += sum_y;
+  }
+  finish();
 }
 
 }  // namespace brisance::contact

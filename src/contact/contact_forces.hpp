@@ -68,6 +68,20 @@ public:
                   std::span<const std::array<std::int32_t, 3>> triangles, ContactPairList& pairs,
                   const ContactParameters& parameters, double time_step, std::span<double> fx, std::span<double> fy);
 
+  /// accumulate() in parts, for a caller that runs one parallel region for a whole time step
+  /// (ordered_scatter only): prepare() on one thread outside the region; in the region every
+  /// thread calls evaluate_share() (a worksharing loop without a barrier, so that the chunks even
+  /// out what the threads did before), then after a barrier scatter_share() for its own node
+  /// range (the ranges of the team partitioning [0, N)); then finish() on one thread, which sets
+  /// energies(). With a team of one, evaluate_share adds the forces straight into fx, fy and
+  /// scatter_share does nothing. The forces are bit-identical to accumulate()'s on any team.
+  void prepare(std::span<const double> x, std::span<const double> y, std::span<const double> vx, std::span<const double> vy,
+               std::span<const std::array<std::int32_t, 3>> triangles, ContactPairList& pairs,
+               const ContactParameters& parameters, double time_step, std::span<double> fx, std::span<double> fy);
+  void evaluate_share();
+  void scatter_share(std::int64_t first_node, std::int64_t end_node);
+  void finish();
+
   const ContactEnergies& energies() const { return energies_; }
   /// Sets the cumulative frictional dissipation, e.g. to zero or from a checkpoint [J/m].
   void set_frictional_dissipation(double value) { energies_.frictional_dissipation = value; }
@@ -103,8 +117,23 @@ private:
     }
   };
 
+  /// The arrays of the step in progress, from prepare() to finish().
+  struct Pass {
+    const double* x = nullptr;
+    const double* y = nullptr;
+    const double* vx = nullptr;
+    const double* vy = nullptr;
+    const std::array<std::int32_t, 3>* triangles = nullptr;
+    ContactPairList* pairs = nullptr;
+    double penalty = 0.0, friction_coefficient = 0.0, tangential_stiffness = 0.0, time_step = 0.0;  // LawConstants
+    double* fx = nullptr;
+    double* fy = nullptr;
+    std::size_t node_count = 0;
+  };
+
   AssemblyStrategy strategy_;
   ContactEnergies energies_;
+  Pass pass_;
   std::vector<ChunkSums> chunk_sums_;                     // per chunk of pairs
   std::vector<double> pair_fx_, pair_fy_;                 // ordered_scatter on several threads: six per pair
   std::vector<std::uint8_t> pair_active_;                 // ordered_scatter on several threads: the pair overlaps

@@ -29,9 +29,38 @@ bool ContactSearch::needs_search(std::span<const double> x, std::span<const doub
   return moved > 0;
 }
 
+bool ContactSearch::moved_in_range(const double* x, const double* y, std::int64_t begin, std::int64_t end) const {
+  if (!valid_ || end > static_cast<std::int64_t>(reference_x_.size())) return true;
+  const double limit = 0.5 * buffer_;
+  const double* __restrict px = x;
+  const double* __restrict py = y;
+  const double* __restrict rx = reference_x_.data();
+  const double* __restrict ry = reference_y_.data();
+  int moved = 0;
+  // Written as "not within the limit" so that a NaN position counts as moved.
+#pragma omp simd reduction(| : moved)
+  for (std::int64_t i = begin; i < end; ++i)
+    moved |= !(std::abs(px[i] - rx[i]) <= limit && std::abs(py[i] - ry[i]) <= limit) ? 1 : 0;
+  return moved != 0;
+}
+
+bool ContactSearch::update_after_check(bool moved, std::span<const double> x, std::span<const double> y,
+                                       std::span<const std::array<std::int32_t, 3>> triangles,
+                                       std::span<const std::uint8_t> active) {
+  if (!moved && valid_ && triangles.size() == reference_triangles_ && x.size() == reference_x_.size()) return false;
+  search(x, y, triangles, active);
+  return true;
+}
+
 bool ContactSearch::update(std::span<const double> x, std::span<const double> y,
                            std::span<const std::array<std::int32_t, 3>> triangles, std::span<const std::uint8_t> active) {
   if (!needs_search(x, y, triangles.size())) return false;
+  search(x, y, triangles, active);
+  return true;
+}
+
+void ContactSearch::search(std::span<const double> x, std::span<const double> y,
+                           std::span<const std::array<std::int32_t, 3>> triangles, std::span<const std::uint8_t> active) {
   grid_.find_pairs(x, y, triangles, buffer_, found_, active);
   if (excluded_) std::erase_if(found_, [&](const TrianglePair& pair) { return excluded_(pair[0], pair[1]); });
   const std::uint64_t generation = list_.generation;
@@ -44,7 +73,6 @@ bool ContactSearch::update(std::span<const double> x, std::span<const double> y,
   reference_triangles_ = triangles.size();
   valid_ = true;
   ++search_count_;
-  return true;
 }
 
 namespace {
@@ -97,30 +125,41 @@ void ContactSearch::carry_history(const ContactPairList& old_list) {
   }
 }
 
-void ContactSearch::insert_pairs(std::span<const TrianglePair> added) {
+void ContactSearch::insert_pairs(std::span<const TrianglePair> added, PairStart start) {
+  inserted_start_list_.assign(added.size(), start);
+  insert_pairs(added, inserted_start_list_);
+}
+
+void ContactSearch::insert_pairs(std::span<const TrianglePair> added, std::span<const PairStart> starts) {
+  if (starts.size() != added.size()) throw std::invalid_argument("ContactSearch::insert_pairs: one start per pair");
   // The few pairs not listed yet, sorted, then merged in place from the back: O(list + added
   // log added), with no allocation once the list has grown.
-  std::vector<TrianglePair>& fresh = inserted_;
+  std::vector<std::pair<std::uint64_t, PairStart>>& fresh = inserted_starts_;
   fresh.clear();
-  for (const TrianglePair& pair : added) {
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    const TrianglePair& pair = added[i];
     if (pair[0] == pair[1]) continue;
     const TrianglePair ordered{std::min(pair[0], pair[1]), std::max(pair[0], pair[1])};
     if (excluded_ && excluded_(ordered[0], ordered[1])) continue;
     const auto at = std::lower_bound(list_.pairs.begin(), list_.pairs.end(), ordered,
                                      [](const TrianglePair& a, const TrianglePair& b) { return key(a) < key(b); });
-    if (at == list_.pairs.end() || *at != ordered) fresh.push_back(ordered);
+    if (at == list_.pairs.end() || *at != ordered) fresh.push_back({key(ordered), starts[i]});
   }
   if (fresh.empty()) return;
-  std::sort(fresh.begin(), fresh.end(), [](const TrianglePair& a, const TrianglePair& b) { return key(a) < key(b); });
-  fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
+  // Stable, so that of duplicates the first listed stays.
+  std::stable_sort(fresh.begin(), fresh.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  fresh.erase(std::unique(fresh.begin(), fresh.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+              fresh.end());
   std::size_t old_end = list_.pairs.size(), new_end = fresh.size(), out = old_end + new_end;
   resize(list_, out);
   while (new_end > 0) {
     --out;
-    if (old_end > 0 && key(list_.pairs[old_end - 1]) > key(fresh[new_end - 1]))
+    if (old_end > 0 && key(list_.pairs[old_end - 1]) > fresh[new_end - 1].first) {
       copy_pair(list_, out, list_, --old_end);
-    else
-      new_pair(list_, out, fresh[--new_end], PairStart::handover);
+    } else {
+      const auto& [k, start] = fresh[--new_end];
+      new_pair(list_, out, TrianglePair{static_cast<std::int32_t>(k >> 32), static_cast<std::int32_t>(k & 0xffffffffu)}, start);
+    }
   }
   ++list_.generation;
 }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "contact/cell_grid.hpp"
@@ -60,15 +61,27 @@ public:
   bool update(std::span<const double> x, std::span<const double> y, std::span<const std::array<std::int32_t, 3>> triangles,
               std::span<const std::uint8_t> active = {});
 
+  /// update() for a caller that has checked the motion itself (moved_in_range over all nodes,
+  /// e.g. inside its own node loop): searches only when `moved`, when there is no valid list, or
+  /// when the node or triangle count changed.
+  bool update_after_check(bool moved, std::span<const double> x, std::span<const double> y,
+                          std::span<const std::array<std::int32_t, 3>> triangles, std::span<const std::uint8_t> active = {});
+  /// True if a node in [begin, end) has moved more than half the buffer along either axis since
+  /// the last search (a non-finite position counts as moved), or if there is no valid list. Serial.
+  bool moved_in_range(const double* x, const double* y, std::int64_t begin, std::int64_t end) const;
+
   /// Forces a search on the next update(), e.g. after the exclusion predicate changed.
   void invalidate() { valid_ = false; }
   /// Replaces the exclusion predicate; takes effect at the next search (call invalidate()).
   void set_exclusion(ExclusionPredicate excluded) { excluded_ = std::move(excluded); }
   /// Adds pairs (any order, i ≠ j) with zero friction history until the next search, e.g. the
-  /// two triangles of a joint that just broke; they start as PairStart::handover. Cheaper than a
+  /// two triangles of a joint that just broke; they start as `start` (PairStart::handover by
+  /// default; fresh for corner neighbours that a break has just set free). Cheaper than a
   /// search: O(list + added log added). Pairs that a search finds for the first time start fresh,
   /// except in the first search, which takes the geometry as given (PairStart::settled).
-  void insert_pairs(std::span<const TrianglePair> added);
+  void insert_pairs(std::span<const TrianglePair> added, PairStart start = PairStart::handover);
+  /// The same with a start for each added pair; of duplicates, the first listed wins.
+  void insert_pairs(std::span<const TrianglePair> added, std::span<const PairStart> starts);
 
   const ContactPairList& pair_list() const { return list_; }
   ContactPairList& pair_list() { return list_; }
@@ -87,6 +100,9 @@ public:
 
 private:
   bool needs_search(std::span<const double> x, std::span<const double> y, std::size_t triangle_count) const;
+  /// The search itself: finds the pairs, carries their history over, keeps the positions.
+  void search(std::span<const double> x, std::span<const double> y, std::span<const std::array<std::int32_t, 3>> triangles,
+              std::span<const std::uint8_t> active);
   void carry_history(const ContactPairList& old_list);
 
   double buffer_;
@@ -94,7 +110,8 @@ private:
   CellGrid grid_;
   ContactPairList list_;
   std::vector<TrianglePair> found_;
-  std::vector<TrianglePair> inserted_;  ///< insert_pairs' scratch
+  std::vector<std::pair<std::uint64_t, PairStart>> inserted_starts_;  ///< insert_pairs' scratch
+  std::vector<PairStart> inserted_start_list_;                        ///< insert_pairs' scratch
   ContactPairList previous_;
   std::vector<double> reference_x_, reference_y_;  ///< node positions at the last search
   std::size_t reference_triangles_ = 0;

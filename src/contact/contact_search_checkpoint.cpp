@@ -8,7 +8,7 @@ namespace brisance::contact {
 
 void ContactSearch::save_state(core::CheckpointWriter& writer) const {
   // Not saved: buffer_ and excluded_ (set-up), grid_ (rebuilt by every search), found_,
-  // inserted_ and previous_ (scratch of update() and insert_pairs()).
+  // inserted_starts_, inserted_start_list_ and previous_ (scratch of update() and insert_pairs()).
   writer.write(list_.pairs);
   writer.write(list_.tangential_force);
   writer.write(list_.energy_offset);

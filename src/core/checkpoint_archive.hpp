@@ -49,7 +49,7 @@ namespace brisance::core {
 
 /// The version of the layout this build writes and reads.
 // 2: cohesive states carry their plastic work by mode; 3: the gas model keeps each joint's gas group
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 
 /// A value the archive stores as its bytes: arithmetic, enum (with a fixed underlying type, so
 /// that any stored byte pattern is a valid value) or a trivially copyable class without padding

@@ -252,43 +252,6 @@ void Solver::apply_external_loads() {
   }
 }
 
-void Solver::step() {
-  const double dt = time_step_;
-  const bool energy_step = energy_requested_;
-  energy_requested_ = false;
-  if (!started_) {
-    // The energy the model starts with: its kinematic bodies' velocity and any velocity field given
-    // before the first step (the lab tests start their sample in its compression rate).
-    for (std::size_t i = 0; i < nodes_.size(); ++i)
-      initial_kinetic_ += 0.5 * nodes_.mass[i] * (nodes_.vx[i] * nodes_.vx[i] + nodes_.vy[i] * nodes_.vy[i]);
-    started_ = true;
-  }
-  phase_clock_ = omp_get_wtime();
-  update_gas();
-  lap(phase_times_.gas);
-  apply_external_loads();
-  save_velocities(energy_step);
-
-  double damping_power = 0.0;
-  bool with_contact = false;
-  const double strain = assemble_forces(energy_step, damping_power, with_contact);
-  double joint_stored = 0.0;
-  if (energy_step && !joints_.nodes.empty()) joint_stored = joint_stored_energy_;
-
-  const bool runaway = integrate_nodes(dt, with_contact);
-  lap(phase_times_.integrate);
-  const double body_power = apply_boundary_velocities(dt, damping_power);
-  const BoundaryPower power = boundary_power(body_power);
-  if (energy_step) record_energies(dt, strain, joint_stored, damping_power, power);
-  damping_total_ -= dt * damping_power;
-  work_total_ += 0.5 * dt * (power.work_before + power.work_after);
-  absorbed_total_ += 0.5 * dt * (power.absorbed_before + power.absorbed_after);
-  time_ += dt;
-  ++step_count_;
-  lap(phase_times_.other);
-  if (runaway) report_blow_up();
-}
-
 void Solver::save_velocities(bool energy_step) {
   const std::size_t loaded = loaded_nodes_.size();
   for (std::size_t i = 0; i < loaded; ++i) {
@@ -309,48 +272,15 @@ void Solver::save_velocities(bool energy_step) {
   }
 }
 
-void Solver::lap(double& phase) {
-  const double now = omp_get_wtime();
-  phase += now - phase_clock_;
-  phase_clock_ = now;
-}
-
-double Solver::assemble_forces(bool energy_step, double& damping_power, bool& with_contact) {
-  lap(phase_times_.other);
-  const bool damped = setup_.damping_ratio > 0.0;
-  const double strain = damped ? (owned_nodes_ ? triangle_loop<true, true>(energy_step, damping_power)
-                                               : triangle_loop<true, false>(energy_step, damping_power))
-                               : (owned_nodes_ ? triangle_loop<false, true>(energy_step, damping_power)
-                                               : triangle_loop<false, false>(energy_step, damping_power));
-  lap(phase_times_.triangles);
-  const std::size_t breaks_before = joints_.breaks.size();
-  if (!joints_.nodes.empty()) joint_dissipated_ += joint_loop(step_count_, time_);
-  lap(phase_times_.joints);
-  with_contact = false;
-  if (contact_search_) {
-    contact_after_breaks(breaks_before);
-    contact_search_->update(nodes_.x, nodes_.y, triangles_, contact_active_);
-    lap(phase_times_.contact_search);
-    with_contact = !contact_search_->pair_list().pairs.empty();
-    if (with_contact) {
-      contact_forces_.accumulate(nodes_.x, nodes_.y, nodes_.vx, nodes_.vy, triangles_, contact_search_->pair_list(),
-                                 *setup_.contact, time_step_, contact_fx_, contact_fy_);
-      // A joint that broke pressed shut booked its penalty energy as dissipated; the part that its
-      // faces' contact now stores (same positions) was handed over, not lost.
-      joint_dissipated_ -= contact_forces_.energies().handed_over;
-    }
-    if (gas_ && add_gas_forces()) with_contact = true;  // crack-face gas forces ride on the contact arrays
-    lap(phase_times_.contact_forces);
-  }
-  return strain;
-}
-
 void Solver::set_velocity(std::int32_t node, double new_vx, double new_vy) {
   // Each correction moves the position by Δt times its velocity change.
   nodes_.x[node] += time_step_ * (new_vx - nodes_.vx[node]);
   nodes_.y[node] += time_step_ * (new_vy - nodes_.vy[node]);
   nodes_.vx[node] = new_vx;
   nodes_.vy[node] = new_vy;
+  // The step's node loop checked the motion before this correction.
+  if (contact_search_ && !contact_moved_)
+    contact_moved_ = contact_search_->moved_in_range(nodes_.x.data(), nodes_.y.data(), node, node + 1);
 }
 
 double Solver::apply_boundary_velocities(double dt, double& damping_power) {

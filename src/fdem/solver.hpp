@@ -107,10 +107,16 @@ public:
   /// run summary): where a step's time goes, and what threads do to each part.
   struct PhaseTimes {
     double gas = 0.0, triangles = 0.0, joints = 0.0, contact_search = 0.0, contact_forces = 0.0, integrate = 0.0, other = 0.0;
+    /// The first thread waiting for the others in the step's parallel region (their share took longer).
+    double wait = 0.0;
   };
   const PhaseTimes& phase_times() const { return phase_times_; }
   const NodeArrays& nodes() const { return nodes_; }
-  NodeArrays& nodes() { return nodes_; }
+  /// The nodes to change: the next step checks the contact list against every node's motion.
+  NodeArrays& nodes() {
+    motion_checked_ = false;
+    return nodes_;
+  }
   const std::vector<std::array<std::int32_t, 3>>& triangles() const { return triangles_; }
   const std::vector<TriangleReference>& references() const { return references_; }
   const material::ElasticMaterial& rock() const { return setup_.rock; }
@@ -178,11 +184,21 @@ private:
   void build_boundary_conditions();
   void compute_stable_time_step();
   void build_joints();
+  // A step's shares of work (solver_loops.cpp), run by every thread of the step's region.
+  /// Sizes the per-chunk sums and per-thread lists of the shares below (outside the region).
+  void prepare_shares();
+  /// Forces of this thread's block of triangle chunks into their slots; energies into triangle_sums_.
   template <bool damped, bool owned>
-  double triangle_loop(bool energy_step, double& damping_power);
-  double joint_loop(std::int64_t step, double time);
-  /// Gathers nodal forces and advances velocities and positions; true if a speed ran away.
-  bool integrate_nodes(double dt, bool with_contact);
+  void triangle_share();
+  /// Cohesive forces of this thread's block of joint chunks into their slots; marks the joints
+  /// that break (joints_.broken) and lists the flagged ones (joint_slow_lists_).
+  void joint_share();
+  /// After the region: the joints that broke this step into joints_.breaks (ascending), the
+  /// stored energy into joint_stored_energy_; returns the energy the joints dissipated [J/m].
+  double record_joint_breaks(std::int64_t step, double time);
+  /// Gathers the forces of nodes [begin, end) and advances their velocities and positions; true
+  /// if a speed ran away.
+  bool integrate_node_share(std::int64_t begin, std::int64_t end, double dt, bool with_contact);
   static int padded_gather_width(int count);
   void apply_external_loads();
   // The parts of one step, in order (step()).
@@ -192,9 +208,13 @@ private:
   };
   /// Keeps v^{n−½} of the loaded, dashpot and statically loaded nodes (and of all nodes on an energy step).
   void save_velocities(bool energy_step);
-  /// Triangle, joint, contact and crack-face gas forces; returns the strain energy (on an energy step).
-  /// Adds each part's wall time to phase_times_ (lap).
-  double assemble_forces(bool energy_step, double& damping_power, bool& with_contact);
+  /// The contact list brought up to date (searching when a node moved far enough since the last
+  /// search), its forces prepared and the crack-face gas forces added; true if any contact or
+  /// gas force acts this step.
+  bool prepare_contact();
+  /// The step's one parallel region: triangle, joint and contact forces, then (after one barrier)
+  /// each thread's range of nodes advanced; true if a speed ran away (solver_step.cpp).
+  bool force_region(double dt, bool with_contact);
   /// Adds the wall time since the last lap (or the step's start) to `phase`.
   void lap(double& phase);
   /// Sets a node's velocity and moves its position by Δt times the velocity change.
@@ -236,14 +256,28 @@ private:
   // Ordered scatter, not pair slots: the slot table would be rebuilt every step that joints break.
   contact::ContactForces contact_forces_{contact::AssemblyStrategy::ordered_scatter};
   std::vector<double> contact_fx_, contact_fy_;
-  std::vector<std::uint8_t> contact_active_;                  ///< per triangle: has a broken joint or a boundary edge
-  std::vector<std::array<std::int32_t, 3>> triangle_joints_;  ///< joints on each triangle's edges, −1 none
-  std::vector<std::int32_t> triangle_body_;                   ///< kinematic body of each triangle, −1 none
-  std::int64_t breaks_since_search_ = 0;
+  std::vector<std::uint8_t> contact_active_;                     ///< per triangle: has a broken joint or a boundary edge
+  std::vector<std::array<std::int32_t, 3>> triangle_joints_;     ///< joints on each triangle's edges, −1 none
+  std::vector<std::int32_t> triangle_body_;                      ///< kinematic body of each triangle, −1 none
   std::vector<std::array<std::int32_t, 3>> original_triangles_;  ///< shared-node ids before the FDEM split
-  std::vector<std::int32_t> fragment_parent_;                    ///< fragment label per triangle, when fresh
-  bool fragments_stale_ = true;
-  std::int32_t fragment_label(std::int32_t triangle);
+  /// The triangles around each mesh vertex (its fan): those of vertex v at
+  /// fan_triangles_[fan_first_[v]] … [fan_first_[v + 1] − 1].
+  std::vector<std::int32_t> fan_first_, fan_triangles_;
+  /// Per fan entry: its triangle's component in the fan over intact joints (a function of
+  /// joints_.broken; relabelled at each break of a joint on the vertex).
+  std::vector<std::int32_t> fan_component_;
+  void label_fans();
+  void label_fan(std::int32_t vertex);
+  /// True if corner neighbours a and b (one shared mesh vertex v) are joined around v: a chain of
+  /// intact joints through the triangles of v's fan leads from a to b.
+  bool joined_around_vertex(std::int32_t a, std::int32_t b, std::int32_t vertex) const;
+  /// The pairs a break of `joint` may let touch: its two faces (into `faces`) and every pair of
+  /// triangles around its edge's two vertices (into `corners`, for the exclusion rule to sift).
+  /// (relabelling the two fans first).
+  void add_freed_pairs(std::int32_t joint, std::vector<contact::TrianglePair>& faces,
+                       std::vector<contact::TrianglePair>& corners);
+  /// Inserts `faces` as handover pairs and `corners` as fresh ones (the faces win a duplicate).
+  void insert_freed_pairs(std::vector<contact::TrianglePair>& faces, const std::vector<contact::TrianglePair>& corners);
   std::vector<double> viscosity_;  ///< η per triangle when damped [Pa s]
 
   // Force slots, 3 per triangle then 4 per joint, both corner-major (corner k of triangle t at
@@ -253,11 +287,19 @@ private:
   std::vector<std::uint8_t> joint_slow_;                     ///< per joint: needs the full cohesive law this step (scratch)
   std::vector<double> joint_fast_stored_;                    ///< per fixed chunk: the fast pass's stored energy (scratch)
   std::vector<std::vector<std::int32_t>> joint_slow_lists_;  ///< per thread: its flagged joints, ascending (scratch)
-  std::vector<std::int32_t> joint_slow_all_;                 ///< all flagged joints, ascending (scratch)
-  std::vector<core::Sums<2>> joint_slow_sums_;               ///< per slow-pass chunk: dissipated, stored (scratch)
-  bool owned_nodes_ = false;                                 ///< triangle t has nodes 3t, 3t+1, 3t+2 (a jointed mesh)
-  int gather_width_ = 3;                                     ///< slots per node in the padded gather table
-  std::vector<std::int32_t> gather_slots_;                   ///< slot s of node i at s·N + i (padding: the last, zero slot)
+  std::vector<core::Sums<2>> joint_slow_sums_;               ///< per fixed chunk: the full law's dissipated, stored (scratch)
+  std::vector<core::Sums<2>> triangle_sums_;                 ///< per fixed chunk: strain energy, viscous power (scratch)
+  /// What one thread of the step's region found; a cache line each, written once per step.
+  struct alignas(64) ThreadFlags {
+    bool runaway = false;  ///< a speed in its node range ran away
+    bool moved = false;    ///< a node of its range moved far enough to need a new contact search
+  };
+  std::vector<ThreadFlags> thread_flags_;
+  bool contact_moved_ = false;              ///< a node moved far enough for a new search (valid when motion_checked_)
+  bool motion_checked_ = false;             ///< contact_moved_ covers every change of position since the last search check
+  bool owned_nodes_ = false;                ///< triangle t has nodes 3t, 3t+1, 3t+2 (a jointed mesh)
+  int gather_width_ = 3;                    ///< slots per node in the padded gather table
+  std::vector<std::int32_t> gather_slots_;  ///< slot s of node i at s·N + i (padding: the last, zero slot)
 
   // Sparse boundary data.
   std::vector<NodeConstraint> constraints_;

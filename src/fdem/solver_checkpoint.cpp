@@ -33,7 +33,7 @@ std::uint64_t model_fingerprint(const NodeArrays& nodes, const std::vector<std::
 //    in-situ stage, which a resumed run does not repeat); relaxing_, mass_damping_rate_,
 //    mass_scale_, unscaled_mass_; load_gas_pressure_, joint_volume_ (rewritten by every step's
 //    update_gas, saved anyway: small); joints_.state, damaged, broken, breaks; contact_active_,
-//    breaks_since_search_; the contact search (pair list, friction and energy-offset history,
+//    motion_checked_, contact_moved_; the contact search (pair list, friction and energy-offset history,
 //    positions at the last search, search count, validity; contact_search_checkpoint.cpp); the
 //    contact energies (cumulative friction and the last call's values); the gas model's state.
 //  derived from the set-up, rebuilt identically by the constructor: setup_, nodes_.x0, y0,
@@ -44,15 +44,14 @@ std::uint64_t model_fingerprint(const NodeArrays& nodes, const std::vector<std::
 //    speed_limit_squared_, the joints' nodes, triangles, lengths, strengths and constants, the
 //    contact search's buffer and exclusion predicate; checked by counts and a fingerprint.
 //  scratch, written before being read within every step: slot_fx_, slot_fy_ (all slots but the
-//    zero padding slot), joint_slow_, joint_fast_stored_, joint_slow_lists_, joint_slow_all_,
-//    joint_slow_sums_, contact_fx_, contact_fy_ (zeroed again by the node update), load_fx_,
+//    zero padding slot), joint_slow_, joint_fast_stored_, joint_slow_lists_,
+//    joint_slow_sums_, triangle_sums_, thread_flags_, contact_fx_, contact_fy_ (zeroed again by the node update), load_fx_,
 //    load_fy_, saved_vx_, saved_vy_, static_saved_vx_, static_saved_vy_ (resized on load),
 //    previous_vx_, previous_vy_ (copied from v on energy steps and while relaxing, before use),
 //    gas_force_node_, gas_force_x_, gas_force_y_, gas_saved_vx_, gas_saved_vy_,
 //    triangle_critical_ (emptied after each use), the contact forces' slot tables.
-//  caches: fragment_parent_ and fragments_stale_: the labels are a function of joints_.broken,
-//    so the loaded solver marks them stale and recomputes the same labels when asked; the
-//    contact forces' slot tables (keyed by the pair list's generation): load_state starts them afresh.
+//  caches: fan_component_ (a function of joints_.broken, relabelled on load); the contact forces' slot tables (keyed by the pair list's generation): load_state
+//    starts them afresh.
 // load_state overwrites all of it, so the solver it loads into may have been stepped already.
 void Solver::save_state(core::CheckpointWriter& writer) const {
   writer.begin_section("fdem.solver");
@@ -139,7 +138,9 @@ void Solver::save_state(core::CheckpointWriter& writer) const {
   if (contact_search_) {
     writer.begin_section("fdem.contact");
     writer.write(contact_active_);
-    writer.write(breaks_since_search_);
+    // Whether the next step searches: the last step's motion check, saved so that a resumed run
+    // searches exactly when the uninterrupted one would.
+    writer.write(static_cast<std::uint64_t>(motion_checked_ ? 1 : 0) | static_cast<std::uint64_t>(contact_moved_ ? 2 : 0));
     contact_search_->save_state(writer);
     const contact::ContactEnergies& energies = contact_forces_.energies();
     writer.write(energies.normal_elastic);
@@ -245,13 +246,15 @@ void Solver::load_state(core::CheckpointReader& reader) {
     }
     reader.end_section();
   }
-  fragments_stale_ = true;
-
   if (contact_search_) {
+    label_fans();  // a function of joints_.broken
     reader.expect_section("fdem.contact");
     reader.read(contact_active_, triangle_count, "contact activity flags");
-    reader.read(breaks_since_search_, "breaks since the last search");
+    std::uint64_t motion = 0;
+    reader.read(motion, "contact motion flags");
     contact_search_->load_state(reader, triangle_count, node_count);
+    motion_checked_ = (motion & 1) != 0;
+    contact_moved_ = (motion & 2) != 0;
     contact::ContactEnergies energies;
     // A fresh object: its slot tables are keyed by the pair list's generation, which the loaded
     // list may share with the one a stepped solver had.

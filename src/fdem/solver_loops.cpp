@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-/// The element loops of a step: triangle forces (with or without viscous damping) and joints.
-/// Each writes only its own force slots, so both run in parallel without atomics.
+/// The element and node loops of a step, each a thread's share inside the step's one parallel
+/// region (solver_step.cpp): triangle forces (with or without viscous damping), joints, and the
+/// node update. Each writes only its own force slots or nodes, so all run without atomics.
 #include <omp.h>
 
 #include <algorithm>
@@ -25,8 +26,6 @@ namespace {
 /// per-chunk cost (a call, the vector loop's tail) is lost in the chunk's work.
 constexpr std::int64_t triangle_chunk = 256;
 constexpr std::int64_t joint_chunk = 256;
-/// Flagged joints per chunk of the slow pass, dealt round-robin to the threads.
-constexpr std::int64_t slow_joint_chunk = 16;
 
 /// The arrays of the triangle pass.
 struct TriangleArrays {
@@ -93,24 +92,33 @@ void triangle_pass(const TriangleArrays& a, double lambda, double mu, std::int64
 }  // namespace
 
 template <bool damped, bool owned>
-double Solver::triangle_loop(bool energy_step, double& damping_power) {
+void Solver::triangle_share() {
   const TriangleArrays arrays{
       nodes_.x.data(),   nodes_.y.data(), nodes_.vx.data(), nodes_.vy.data(), triangles_.data(), reference_components_.data(),
       viscosity_.data(), slot_fx_.data(), slot_fy_.data(),  triangles_.size()};
-  const auto triangle_count = static_cast<std::int64_t>(triangles_.size());
   const double lambda = lambda_, mu = mu_;
   // Fixed chunks, one contiguous block of them per thread; each triangle writes only its own
-  // three slots. The energies are summed per chunk and the chunks in order, so that they are the
-  // same on any thread count (core/parallel.hpp).
-  const core::Sums<2> sums =
-      core::deterministic_sum<core::Sums<2>>(triangle_count, triangle_chunk, [&](std::int64_t begin, std::int64_t end) {
-        double strain = 0.0, power = 0.0;
-        triangle_pass<damped, owned>(arrays, lambda, mu, begin, end, strain, power);
-        return core::Sums<2>{{strain, power}};
-      });
-  damping_power = sums[1];
-  // The energy costs nothing extra to sum; it is reported only on energy steps.
-  return energy_step ? sums[0] : 0.0;
+  // three slots. The energies are summed per chunk (and the chunks in order by the caller), so
+  // that they are the same on any thread count (core/parallel.hpp).
+  const core::FixedChunks chunks(static_cast<std::int64_t>(triangles_.size()), triangle_chunk);
+  const auto [first, last] = chunks.my_block();
+  for (std::int64_t c = first; c < last; ++c) {
+    double strain = 0.0, power = 0.0;
+    triangle_pass<damped, owned>(arrays, lambda, mu, chunks.begin(c), chunks.end(c), strain, power);
+    triangle_sums_[static_cast<std::size_t>(c)] = core::Sums<2>{{strain, power}};
+  }
+}
+
+void Solver::prepare_shares() {
+  triangle_sums_.assign(
+      static_cast<std::size_t>(core::FixedChunks(static_cast<std::int64_t>(triangles_.size()), triangle_chunk).chunk_count()),
+      {});
+  const auto joint_chunks =
+      static_cast<std::size_t>(core::FixedChunks(static_cast<std::int64_t>(joints_.size()), joint_chunk).chunk_count());
+  joint_fast_stored_.assign(joint_chunks, 0.0);
+  joint_slow_sums_.assign(joint_chunks, {});
+  joint_slow_lists_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  thread_flags_.assign(static_cast<std::size_t>(omp_get_max_threads()), ThreadFlags{});
 }
 
 namespace {
@@ -171,7 +179,7 @@ double joint_fast_pass(const JointArrays& a, const fracture::CohesiveConstants& 
 
 }  // namespace
 
-double Solver::joint_loop(std::int64_t step, double time) {
+void Solver::joint_share() {
   const double* __restrict x = nodes_.x.data();
   const double* __restrict y = nodes_.y.data();
   const auto joint_count = static_cast<std::int64_t>(joints_.size());
@@ -179,7 +187,6 @@ double Solver::joint_loop(std::int64_t step, double time) {
   // Joint slots are corner-major (corner k of joint j at k·J + j), so the fast pass stores contiguously.
   double* __restrict slot_fx = slot_fx_.data() + 3 * triangles_.size();
   double* __restrict slot_fy = slot_fy_.data() + 3 * triangles_.size();
-  const std::uint8_t* __restrict broken = joints_.broken.data();
   const std::uint8_t* __restrict slow = joint_slow_.data();
   const JointArrays arrays{x,
                            y,
@@ -187,100 +194,77 @@ double Solver::joint_loop(std::int64_t step, double time) {
                            joints_.inverse_length.data(),
                            joints_.strength.data(),
                            joints_.damaged.data(),
-                           broken,
+                           joints_.broken.data(),
                            slot_fx,
                            slot_fy,
                            joint_slow_.data(),
                            stride};
   const fracture::CohesiveConstants constants = joints_.constants;
   const core::FixedChunks chunks(joint_count, joint_chunk);
-  // Scratch kept between steps: the fast pass's stored energy per chunk, each thread's flagged
-  // joints, all of them, and (dissipated, stored) per chunk of the slow pass. The sums go by
-  // chunk, never by thread, so that they are the same on any thread count (core/parallel.hpp).
-  std::vector<double>& fast_stored = joint_fast_stored_;
-  std::vector<std::vector<std::int32_t>>& thread_slow = joint_slow_lists_;
-  std::vector<std::int32_t>& all_slow = joint_slow_all_;
-  std::vector<core::Sums<2>>& slow_sums = joint_slow_sums_;
-  fast_stored.assign(static_cast<std::size_t>(chunks.chunk_count()), 0.0);
-  all_slow.clear();
-#pragma omp parallel
-  {
-    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-#pragma omp single
-    thread_slow.resize(static_cast<std::size_t>(threads));
-    // Fast pass, vectorised, over one contiguous block of chunks per thread: penalty forces of
-    // every joint as if intact and below its peaks.
-    const auto [first, last] = chunks.thread_block(thread, threads);
-    for (std::int64_t c = first; c < last; ++c)
-      fast_stored[static_cast<std::size_t>(c)] = uniform_joint_strength_
-                                                     ? joint_fast_pass<true>(arrays, constants, chunks.begin(c), chunks.end(c))
-                                                     : joint_fast_pass<false>(arrays, constants, chunks.begin(c), chunks.end(c));
-    // The flagged joints, which need the full law (memchr skips the long runs of fast ones).
-    // Relaxation keeps the fast pass's elastic forces: no damage. The blocks ascend with the
-    // thread, so the lists joined in thread order list every flagged joint in ascending order,
-    // whatever the thread count.
-    std::vector<std::int32_t>& mine = thread_slow[static_cast<std::size_t>(thread)];
-    mine.clear();
-    const std::int64_t begin = chunks.begin(first), end = first < last ? chunks.end(last - 1) : begin;
-    for (std::int64_t j = begin; j < end && !relaxing_; ++j) {
+  // One contiguous block of fixed chunks per thread. Each chunk first gets the vectorised fast
+  // pass (penalty forces of every joint as if intact and below its peaks), then the full law for
+  // the joints the fast pass flagged (memchr skips the long runs of fast ones; relaxation keeps
+  // the fast pass's elastic forces: no damage). The damaged joints cluster in space, and so in
+  // index, which loads one thread more than the other: the contact chunks that follow in the
+  // step's region are dealt dynamically and even that out. The sums go by chunk, never by
+  // thread, so that they are the same on any thread count (core/parallel.hpp); the flagged
+  // joints of each thread, ascending, joined in thread order list them all in ascending order.
+  const auto [first, last] = chunks.my_block();
+  std::vector<std::int32_t>& mine = joint_slow_lists_[static_cast<std::size_t>(omp_get_thread_num())];
+  mine.clear();
+  for (std::int64_t c = first; c < last; ++c) {
+    const std::int64_t begin = chunks.begin(c), end = chunks.end(c);
+    joint_fast_stored_[static_cast<std::size_t>(c)] = uniform_joint_strength_
+                                                          ? joint_fast_pass<true>(arrays, constants, begin, end)
+                                                          : joint_fast_pass<false>(arrays, constants, begin, end);
+    if (relaxing_) continue;
+    double dissipated = 0.0, stored = 0.0;
+    for (std::int64_t j = begin; j < end; ++j) {
       const void* next = std::memchr(slow + j, 1, static_cast<std::size_t>(end - j));
       if (!next) break;
       j = static_cast<const std::uint8_t*>(next) - slow;
       mine.push_back(static_cast<std::int32_t>(j));
-    }
-    // Slow pass over the flagged joints in fixed chunks dealt round-robin: damaged joints cluster
-    // in space, and so in index, which would leave one thread with all of them.
-#pragma omp barrier
-#pragma omp single
-    {
-      for (const auto& list : thread_slow) all_slow.insert(all_slow.end(), list.begin(), list.end());
-      slow_sums.assign(
-          static_cast<std::size_t>(core::FixedChunks(static_cast<std::int64_t>(all_slow.size()), slow_joint_chunk).chunk_count()),
-          {});
-    }
-    const core::FixedChunks slow_chunks(static_cast<std::int64_t>(all_slow.size()), slow_joint_chunk);
-#pragma omp for schedule(static, 1) nowait
-    for (std::int64_t c = 0; c < slow_chunks.chunk_count(); ++c) {
-      double dissipated = 0.0, stored = 0.0;
-      for (std::int64_t i = slow_chunks.begin(c); i < slow_chunks.end(c); ++i) {
-        const std::int32_t j = all_slow[static_cast<std::size_t>(i)];
-        const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
-        dissipated += r.dissipated;
-        if (!r.broken) {
-          stored += r.stored_energy;
-          for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = r.fx[k], slot_fy[k * stride + j] = r.fy[k];
-          continue;
-        }
-        // A joint that breaks pressed shut loses its penalty energy: contact takes over from scratch.
-        dissipated += r.stored_energy;
-        joints_.broken[j] = 1;
-        for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = slot_fy[k * stride + j] = 0.0;
+      const fracture::JointResult r = fracture::joint_forces(x, y, joints_, static_cast<std::size_t>(j));
+      dissipated += r.dissipated;
+      if (!r.broken) {
+        stored += r.stored_energy;
+        for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = r.fx[k], slot_fy[k * stride + j] = r.fy[k];
+        continue;
       }
-      slow_sums[static_cast<std::size_t>(c)] = core::Sums<2>{{dissipated, stored}};
+      // A joint that breaks pressed shut loses its penalty energy: contact takes over from scratch.
+      dissipated += r.stored_energy;
+      joints_.broken[j] = 1;
+      for (std::size_t k = 0; k < 4; ++k) slot_fx[k * stride + j] = slot_fy[k * stride + j] = 0.0;
     }
+    joint_slow_sums_[static_cast<std::size_t>(c)] = core::Sums<2>{{dissipated, stored}};
   }
-  const core::Sums<2> slow_total = core::ordered_sum(slow_sums);
-  const double dissipated = slow_total[0];
-  joint_stored_energy_ = core::ordered_sum(fast_stored) + slow_total[1];
+}
+
+double Solver::record_joint_breaks(std::int64_t step, double time) {
+  const core::Sums<2> slow_total = core::ordered_sum(joint_slow_sums_);
+  joint_stored_energy_ = core::ordered_sum(joint_fast_stored_) + slow_total[1];
   // The flagged joints were all unbroken: those broken now broke in this step, in ascending order.
-  for (const std::int32_t j : all_slow) {
-    if (!joints_.broken[j]) continue;
-    const auto& n = joints_.nodes[j];
-    // The mode is that of the damage accumulated at both ends together.
-    const auto& first = joints_.state[2 * j];
-    const auto& second = joints_.state[2 * j + 1];
-    joints_.breaks.push_back({j, step, time, 0.5 * (nodes_.x0[n[0]] + nodes_.x0[n[1]]), 0.5 * (nodes_.y0[n[0]] + nodes_.y0[n[1]]),
-                              fracture::classify_break(first.damage_i + second.damage_i, first.damage_ii + second.damage_ii)});
-  }
-  return dissipated;
+  for (const std::vector<std::int32_t>& list : joint_slow_lists_)
+    for (const std::int32_t j : list) {
+      if (!joints_.broken[j]) continue;
+      const auto& n = joints_.nodes[j];
+      // The mode is that of the damage accumulated at both ends together.
+      const auto& first = joints_.state[2 * j];
+      const auto& second = joints_.state[2 * j + 1];
+      joints_.breaks.push_back({j, step, time, 0.5 * (nodes_.x0[n[0]] + nodes_.x0[n[1]]),
+                                0.5 * (nodes_.y0[n[0]] + nodes_.y0[n[1]]),
+                                fracture::classify_break(first.damage_i + second.damage_i, first.damage_ii + second.damage_ii)});
+    }
+  return slow_total[0];
 }
 
 namespace {
 
-/// Nodes [begin, end) of integrate_nodes_kernel; nonzero if a speed ran away. A function of its
-/// own, called once per thread, so that the pointers keep their __restrict: in an outlined OpenMP
-/// body they lose it, the gathers from the slots might then alias the contact stores, and the
-/// loop cannot vectorise.
+/// Gathers the forces of nodes [begin, end) from their slots (`width` per node, slot-major), adds
+/// contact forces, and advances velocity and position by central differences; nonzero if a speed
+/// ran away. A function of its own so that the pointers keep their __restrict: in an outlined
+/// OpenMP body they lose it, the gathers from the slots might then alias the contact stores, and
+/// the loop cannot vectorise.
 template <int width, bool with_contact>
 int integrate_node_range(std::int64_t begin, std::int64_t end, std::int64_t node_count, double dt,
                          const std::int32_t* __restrict slots, const double* __restrict slot_fx, const double* __restrict slot_fy,
@@ -313,29 +297,12 @@ int integrate_node_range(std::int64_t begin, std::int64_t end, std::int64_t node
   return runaway;
 }
 
-/// Gathers each node's forces from its slots (`width` per node, slot-major), adds contact forces,
-/// and advances velocity and position by central differences; true if a speed ran away.
-template <int width, bool with_contact>
-bool integrate_nodes_kernel(std::int64_t node_count, double dt, const std::int32_t* slots, const double* slot_fx,
-                            const double* slot_fy, double* contact_fx, double* contact_fy, const double* inverse_mass, double* x,
-                            double* y, double* vx, double* vy, double speed_limit_squared) {
-  int runaway = 0;
-#pragma omp parallel reduction(| : runaway)
-  {
-    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    runaway |= integrate_node_range<width, with_contact>(node_count * thread / threads, node_count * (thread + 1) / threads,
-                                                         node_count, dt, slots, slot_fx, slot_fy, contact_fx, contact_fy,
-                                                         inverse_mass, x, y, vx, vy, speed_limit_squared);
-  }
-  return runaway != 0;
-}
-
 template <bool with_contact, int... widths>
 bool dispatch_integrate_nodes(int width, std::integer_sequence<int, widths...>, auto&&... arguments) {
-  bool runaway = false;
-  const bool found = ((width == widths && (runaway = integrate_nodes_kernel<widths, with_contact>(arguments...), true)) || ...);
+  int runaway = 0;
+  const bool found = ((width == widths && (runaway = integrate_node_range<widths, with_contact>(arguments...), true)) || ...);
   if (!found) throw std::logic_error("integrate_nodes: unsupported slot width");
-  return runaway;
+  return runaway != 0;
 }
 
 }  // namespace
@@ -350,9 +317,9 @@ int Solver::padded_gather_width(int count) {
   throw InputError(fmt::format("mesh: {} triangles meet at one node; at most 24 are supported", count));
 }
 
-bool Solver::integrate_nodes(double dt, bool with_contact) {
+bool Solver::integrate_node_share(std::int64_t begin, std::int64_t end, double dt, bool with_contact) {
   const auto node_count = static_cast<std::int64_t>(nodes_.size());
-  const auto arguments = std::make_tuple(node_count, dt, gather_slots_.data(), slot_fx_.data(), slot_fy_.data(),
+  const auto arguments = std::make_tuple(begin, end, node_count, dt, gather_slots_.data(), slot_fx_.data(), slot_fy_.data(),
                                          contact_fx_.data(), contact_fy_.data(), nodes_.inverse_mass.data(), nodes_.x.data(),
                                          nodes_.y.data(), nodes_.vx.data(), nodes_.vy.data(), speed_limit_squared_);
   return std::apply(
@@ -363,9 +330,9 @@ bool Solver::integrate_nodes(double dt, bool with_contact) {
       arguments);
 }
 
-template double Solver::triangle_loop<true, true>(bool, double&);
-template double Solver::triangle_loop<true, false>(bool, double&);
-template double Solver::triangle_loop<false, true>(bool, double&);
-template double Solver::triangle_loop<false, false>(bool, double&);
+template void Solver::triangle_share<true, true>();
+template void Solver::triangle_share<true, false>();
+template void Solver::triangle_share<false, true>();
+template void Solver::triangle_share<false, false>();
 
 }  // namespace brisance::fdem
