@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "output/field_output.hpp"
+#include "output/progress.hpp"
 #include "report/stress_map.hpp"
 
 namespace brisance::app {
@@ -77,7 +78,19 @@ insitu::RelaxationResult apply_in_situ(const InSituPlan& plan, fdem::Solver& sol
     nothing.converged = true;
     return nothing;
   }
-  return insitu::relax(solver, plan.settings);
+  // The relaxation has no end time to show a percent of: its progress line gives the speed it
+  // has to fall below instead (a fine mesh can relax for many minutes before the blast starts).
+  output::ProgressLine progress(true, plan.settings.max_time);
+  insitu::RelaxationSettings settings = plan.settings;
+  settings.on_check = [&](double time, std::int64_t steps, double max_speed) {
+    progress.update_text(
+        fmt::format("in-situ relaxation: t = {:.4e} s (ramp {:.3g} s)  step {}  largest speed {:.3g} m/s, "
+                    "converged below {:.3g} m/s",
+                    time, plan.settings.ramp_time, steps, max_speed, plan.settings.critical_speed));
+  };
+  const insitu::RelaxationResult result = insitu::relax(solver, settings);
+  progress.finish();
+  return result;
 }
 
 void run_in_situ_stage(const scenario::Scenario& scenario, fdem::Solver& solver, const std::filesystem::path& output_folder,

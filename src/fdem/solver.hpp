@@ -196,6 +196,10 @@ private:
   /// After the region: the joints that broke this step into joints_.breaks (ascending), the
   /// stored energy into joint_stored_energy_; returns the energy the joints dissipated [J/m].
   double record_joint_breaks(std::int64_t step, double time);
+  /// Adds the joints of joints_.breaks[first_new_break…] to broken_joint_list_, keeping it ascending.
+  void add_to_broken_list(std::size_t first_new_break);
+  /// broken_joint_list_ from joints_.broken (after pre-breaking or loading).
+  void rebuild_broken_list();
   /// Gathers the forces of nodes [begin, end) and advances their velocities and positions; true
   /// if a speed ran away.
   bool integrate_node_share(std::int64_t begin, std::int64_t end, double dt, bool with_contact);
@@ -320,7 +324,8 @@ private:
   std::vector<double> gas_hole_volume_;                                   ///< per gas hole: area at the last update
   std::vector<double> load_gas_pressure_;                                 ///< per load: gas pressure on it [Pa]
   std::vector<double> joint_volume_;                                      ///< opened area of each broken joint [m²]
-  std::vector<std::int32_t> gas_force_node_;                              ///< crack-face forces this step
+  std::vector<std::int32_t> broken_joint_list_;  ///< the broken joints, ascending (what the gas visits each step)
+  std::vector<std::int32_t> gas_force_node_;     ///< crack-face forces this step
   std::vector<double> gas_force_x_, gas_force_y_, gas_saved_vx_, gas_saved_vy_;
   std::vector<double> static_saved_vx_, static_saved_vy_;  ///< v^{n−½} of the static-force nodes
   double static_force_scale_ = 1.0;

@@ -50,7 +50,7 @@ std::uint64_t model_fingerprint(const NodeArrays& nodes, const std::vector<std::
 //    previous_vx_, previous_vy_ (copied from v on energy steps and while relaxing, before use),
 //    gas_force_node_, gas_force_x_, gas_force_y_, gas_saved_vx_, gas_saved_vy_,
 //    triangle_critical_ (emptied after each use), the contact forces' slot tables.
-//  caches: fan_component_ (a function of joints_.broken, relabelled on load); the contact forces' slot tables (keyed by the pair list's generation): load_state
+//  caches: fan_component_ and broken_joint_list_ (functions of joints_.broken, rebuilt on load); the contact forces' slot tables (keyed by the pair list's generation): load_state
 //    starts them afresh.
 // load_state overwrites all of it, so the solver it loads into may have been stepped already.
 void Solver::save_state(core::CheckpointWriter& writer) const {
@@ -246,6 +246,7 @@ void Solver::load_state(core::CheckpointReader& reader) {
     }
     reader.end_section();
   }
+  rebuild_broken_list();  // a function of joints_.broken
   if (contact_search_) {
     label_fans();  // a function of joints_.broken
     reader.expect_section("fdem.contact");

@@ -85,6 +85,7 @@ void Solver::pre_break_joints(const std::vector<std::int32_t>& joints) {
     if (contact_search_) contact_active_[pair[0]] = contact_active_[pair[1]] = 1;
     broken_now.push_back(j);
   }
+  rebuild_broken_list();
   if (!contact_search_) return;
   // The faces take over at once (handover), and the corner neighbours set free join (fresh).
   std::vector<contact::TrianglePair> faces, corners;

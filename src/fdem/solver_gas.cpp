@@ -81,18 +81,17 @@ void Solver::update_gas() {
   const double* y = nodes_.y.data();
   gas_hole_volume_.resize(gas_hole_edges_.size());
   for (std::size_t h = 0; h < gas_hole_edges_.size(); ++h) gas_hole_volume_[h] = hole_area(h);
-  for (std::size_t j = 0; j < joints_.size(); ++j) {
-    if (!joints_.broken[j]) continue;
+  for (const std::int32_t j : broken_joint_list_) {
     // The gap between the faces: quadrilateral a1, a2, b2, b1 (clockwise when open, B being on
     // the right of a1 → a2), area −½ (b2 − a1) × (b1 − a2).
     const auto& n = joints_.nodes[j];
     const double cross = (x[n[3]] - x[n[0]]) * (y[n[2]] - y[n[1]]) - (y[n[3]] - y[n[0]]) * (x[n[2]] - x[n[1]]);
     joint_volume_[j] = std::max(0.0, -0.5 * cross);
   }
-  gas_->update({gas_hole_volume_, joint_volume_, joints_.broken}, time_);
+  gas_->update({gas_hole_volume_, joint_volume_, joints_.broken, broken_joint_list_}, time_);
   for (std::size_t h = 0; h < gas_hole_load_.size(); ++h) load_gas_pressure_[gas_hole_load_[h]] = gas_->hole_pressure()[h];
   const std::span<const double> pressure = gas_->joint_pressure();
-  for (std::size_t j = 0; j < joints_.size(); ++j) {
+  for (const std::int32_t j : broken_joint_list_) {  // only cracks hold gas; ascending, as the forces' order
     if (!(pressure[j] > 0.0)) continue;
     // Each face is pushed back into its triangle: face a1 → a2 of A has L n_out = (dy, −dx);
     // face b1 → b2 of B (B on its right) has L n_out = (−dy, dx). Half to each node.

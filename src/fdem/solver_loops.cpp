@@ -109,6 +109,20 @@ void Solver::triangle_share() {
   }
 }
 
+void Solver::add_to_broken_list(std::size_t first_new_break) {
+  const std::size_t old_size = broken_joint_list_.size();
+  for (std::size_t b = first_new_break; b < joints_.breaks.size(); ++b) broken_joint_list_.push_back(joints_.breaks[b].joint);
+  // A step's breaks are ascending among themselves: one merge keeps the whole list ascending.
+  std::inplace_merge(broken_joint_list_.begin(), broken_joint_list_.begin() + static_cast<std::ptrdiff_t>(old_size),
+                     broken_joint_list_.end());
+}
+
+void Solver::rebuild_broken_list() {
+  broken_joint_list_.clear();
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    if (joints_.broken[j]) broken_joint_list_.push_back(static_cast<std::int32_t>(j));
+}
+
 void Solver::prepare_shares() {
   triangle_sums_.assign(
       static_cast<std::size_t>(core::FixedChunks(static_cast<std::int64_t>(triangles_.size()), triangle_chunk).chunk_count()),
@@ -244,6 +258,7 @@ double Solver::record_joint_breaks(std::int64_t step, double time) {
   const core::Sums<2> slow_total = core::ordered_sum(joint_slow_sums_);
   joint_stored_energy_ = core::ordered_sum(joint_fast_stored_) + slow_total[1];
   // The flagged joints were all unbroken: those broken now broke in this step, in ascending order.
+  const std::size_t first_new = joints_.breaks.size();
   for (const std::vector<std::int32_t>& list : joint_slow_lists_)
     for (const std::int32_t j : list) {
       if (!joints_.broken[j]) continue;
@@ -255,6 +270,7 @@ double Solver::record_joint_breaks(std::int64_t step, double time) {
                                 0.5 * (nodes_.y0[n[0]] + nodes_.y0[n[1]]),
                                 fracture::classify_break(first.damage_i + second.damage_i, first.damage_ii + second.damage_ii)});
     }
+  add_to_broken_list(first_new);
   return slow_total[0];
 }
 

@@ -93,13 +93,21 @@ void ConstantFrontGas::relax(std::size_t hole, std::vector<std::int32_t>& seeds)
   }
 }
 
-void ConstantFrontGas::add_broken_joints(std::span<const std::uint8_t> joint_broken) {
+void ConstantFrontGas::add_broken_joints(std::span<const std::uint8_t> joint_broken, std::span<const std::int32_t> broken_list) {
+  // The new cracks in ascending order, from the list when given (a few thousand) rather than the
+  // flags of every joint (hundreds of thousands on a fine mesh, every step).
   std::vector<std::int32_t> added;
-  for (std::size_t j = 0; j < joint_broken.size(); ++j)
+  auto consider = [&](std::size_t j) {
     if (joint_broken[j] && !joint_known_[j]) {
       joint_known_[j] = 1;
       added.push_back(static_cast<std::int32_t>(j));
     }
+  };
+  if (broken_list.empty()) {
+    for (std::size_t j = 0; j < joint_broken.size(); ++j) consider(j);
+  } else if (broken_list.size() > broken_joints_.size()) {
+    for (const std::int32_t j : broken_list) consider(static_cast<std::size_t>(j));
+  }
   if (added.empty()) return;
   for (const std::int32_t j : added) {
     broken_joints_.push_back(j);
@@ -139,10 +147,16 @@ void ConstantFrontGas::update(const GasGeometry& geometry, double time) {
   if (geometry.hole_volume.size() != holes_.size() || geometry.joint_volume.size() != joint_known_.size() ||
       geometry.joint_broken.size() != joint_known_.size())
     throw std::invalid_argument("ConstantFrontGas::update: the geometry does not match the topology");
-  add_broken_joints(geometry.joint_broken);
+  add_broken_joints(geometry.joint_broken, geometry.broken_list);
 
   // Groups: unlined holes with their walls, and the cracks behind the front, joined at vertices.
-  for (std::size_t node = 0; node < parent_.size(); ++node) parent_[node] = static_cast<std::int32_t>(node);
+  // Only these nodes are ever united or looked up, so only they need resetting.
+  auto reset = [this](std::int32_t node) { parent_[node] = node; };
+  for (std::size_t h = 0; h < holes_.size(); ++h) {
+    reset(hole_node(h));
+    for (const std::int32_t v : topology_.hole_vertices[h]) reset(v);
+  }
+  for (const std::int32_t j : broken_joints_) reset(topology_.joint_vertices[j][0]), reset(topology_.joint_vertices[j][1]);
   auto unite = [this](std::int32_t a, std::int32_t b) {
     a = find(a), b = find(b);
     if (a != b) parent_[std::max(a, b)] = std::min(a, b);

@@ -68,7 +68,7 @@ private:
   /// Whether a hole releases gas (charged and unlined): the fronts start from these.
   bool emits(std::size_t hole) const { return content_[hole] > 0.0; }
   std::int32_t hole_node(std::size_t hole) const { return topology_.vertex_count + static_cast<std::int32_t>(hole); }
-  void add_broken_joints(std::span<const std::uint8_t> joint_broken);
+  void add_broken_joints(std::span<const std::uint8_t> joint_broken, std::span<const std::int32_t> broken_list);
   void relax(std::size_t hole, std::vector<std::int32_t>& changed);
   std::int32_t find(std::int32_t node);
 

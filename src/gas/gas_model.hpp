@@ -28,6 +28,9 @@ struct GasGeometry {
   std::span<const double> hole_volume;         ///< current cross-section area of each hole [m²]
   std::span<const double> joint_volume;        ///< opened area between each joint's faces, ≥ 0 [m²]
   std::span<const std::uint8_t> joint_broken;  ///< 1 for a broken joint (a crack the gas may enter)
+  /// Optionally, the broken joints listed in ascending order (exactly those flagged in
+  /// joint_broken): a model then visits them instead of scanning every joint each step.
+  std::span<const std::int32_t> broken_list = {};
 };
 
 /// A detonation-gas model. update() is called once per step; the pressures hold until the next call.

@@ -60,6 +60,7 @@ RelaxationResult relax(fdem::Solver& solver, const RelaxationSettings& settings)
     }
     if (settings.remove_rigid_motion) remove_rigid_motion(solver.nodes());
     result.max_speed = solver.max_speed();
+    if (settings.on_check) settings.on_check(solver.time(), result.steps, result.max_speed);
     if (solver.time() >= settings.ramp_time && result.max_speed < settings.critical_speed) {
       if (below_since < 0.0) below_since = solver.time();
       if (solver.time() - below_since >= settings.hold_time) {

@@ -2,6 +2,7 @@
 #pragma once
 /// Dynamic relaxation of the in-situ stress before a blast (seed 001, section 2.3, Fig. 3).
 #include <cstdint>
+#include <functional>
 
 #include "fdem/solver.hpp"
 #include "insitu/far_field.hpp"
@@ -23,6 +24,9 @@ struct RelaxationSettings {
   /// Relax with selectively scaled masses (fdem::Solver::begin_relaxation): the same static state in
   /// fewer steps on a graded mesh.
   bool scale_masses = false;
+  /// Called at every check with the relaxation time [s], the steps so far and the largest nodal
+  /// speed [m/s] (a progress report); may be empty.
+  std::function<void(double time, std::int64_t steps, double max_speed)> on_check;
 };
 
 /// Defaults of the relaxation's times, in P-wave transits of the model (its largest extent over

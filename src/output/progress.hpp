@@ -5,6 +5,7 @@
 /// a pipe) a new line every `log_interval`, so that a log shows how far a run got.
 #include <chrono>
 #include <cstdint>
+#include <string>
 
 namespace brisance::output {
 
@@ -17,10 +18,16 @@ public:
   ProgressLine(bool enabled, double end_time);
   /// Reports when the interval has passed since the last report.
   void update(double time, std::int64_t steps);
+  /// Reports `text` instead of the percent line, at the same pace (e.g. a stage with no end time).
+  void update_text(const std::string& text);
   /// Ends the terminal line (newline) if anything was drawn.
   void finish();
 
 private:
+  /// True (and the clock reset) when a report is due.
+  bool due();
+  void print(const std::string& text);
+
   bool enabled_;
   bool terminal_;
   bool drawn_ = false;

@@ -164,3 +164,35 @@ TEST(ConstantFrontGas, RejectsInconsistentInput) {
 
 }  // namespace
 }  // namespace brisance::gas
+
+namespace brisance::gas {
+namespace {
+
+// The list of broken joints (what the solver passes so that the model need not scan every joint
+// each step) gives exactly the pressures, arrivals and groups of the flags alone, as the cracks
+// grow and the two networks join.
+TEST(ConstantFrontGas, BrokenListGivesTheSameStateAsTheFlags) {
+  ConstantFrontGas from_flags = make_gas({{fill, 0.0, false}, {fill, 0.5e-3, false}});
+  ConstantFrontGas from_list = make_gas({{fill, 0.0, false}, {fill, 0.5e-3, false}});
+  Rock rock;
+  const std::vector<std::vector<std::int32_t>> broken_by_step = {{}, {0}, {0, 1, 3}, {0, 1, 3, 4}, {0, 1, 2, 3, 4, 5}};
+  for (std::size_t step = 0; step < broken_by_step.size(); ++step) {
+    std::fill(rock.broken.begin(), rock.broken.end(), 0);
+    for (const std::int32_t j : broken_by_step[step]) rock.broken[j] = 1, rock.joint_volume[j] = 0.001 * (j + 1);
+    const double time = 4e-3 * static_cast<double>(step);
+    from_flags.update(rock.geometry(), time);
+    GasGeometry listed = rock.geometry();
+    listed.broken_list = broken_by_step[step];
+    from_list.update(listed, time);
+    for (std::size_t h = 0; h < 2; ++h) EXPECT_EQ(from_flags.hole_pressure()[h], from_list.hole_pressure()[h]) << step;
+    for (std::size_t j = 0; j < rock.broken.size(); ++j) {
+      EXPECT_EQ(from_flags.joint_pressure()[j], from_list.joint_pressure()[j]) << "step " << step << ", joint " << j;
+      EXPECT_EQ(from_flags.joint_arrival()[j], from_list.joint_arrival()[j]) << "step " << step << ", joint " << j;
+    }
+  }
+  EXPECT_GT(from_list.hole_pressure()[0], 0.0);
+  EXPECT_GT(from_list.joint_pressure()[5], 0.0) << "the linking joint holds the joined networks' gas at the end";
+}
+
+}  // namespace
+}  // namespace brisance::gas
