@@ -423,6 +423,8 @@ void run_fdem(const scenario::Scenario& scenario, const RunOptions& options, cor
 }  // namespace
 
 void run_simulation(const scenario::Scenario& scenario, const RunOptions& options) {
+  // Held before --overwrite removes anything: a live run's files are never deleted under it.
+  const output::FolderLock lock(options.output_folder);
   output::prepare_output_folder(options.output_folder, options.overwrite);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   if (scenario.method == scenario::SolverMethod::bonded_particles)
@@ -434,6 +436,8 @@ void run_simulation(const scenario::Scenario& scenario, const RunOptions& option
 void resume_simulation(const RunOptions& options) {
   const std::filesystem::path& out = options.output_folder;
   const std::filesystem::path file = checkpoint_file(out);
+  if (!std::filesystem::is_directory(out)) throw InputError(fmt::format("{}: no such run folder to resume", out.string()));
+  const output::FolderLock lock(out);  // a run still writing there is not resumed beside itself
   if (!std::filesystem::exists(file))
     throw InputError(
         fmt::format("{}: no checkpoint to resume from (a run writes one when SIGINT or SIGTERM stops it, "

@@ -15,6 +15,26 @@ inline constexpr std::string_view run_output_names[] = {
     "passing.png",  "joints.csv",    "fields.pvd", "fields",     "particles.pvd", "particles",    "particles.vtu", "bonds.vtu",
     "cracks.vtu",   "cracks.png",    "insitu.vtu", "insitu.png", "mesh.vtu",      "boundary.vtu", "checkpoint"};
 
+/// The file by which a run holds its output folder while it writes (FolderLock); removed when the
+/// run ends, so a finished run leaves only run_output_names behind.
+inline constexpr std::string_view folder_lock_name = ".brisance-lock";
+
+/// Holds a run's output folder for the life of the object: creates the folder and, atomically,
+/// `folder_lock_name` in it with this process's id. A second run (or --overwrite, or resume) into a
+/// folder that a live process holds is refused with InputError naming that process, so that one
+/// run can never delete or interleave with another's files. A lock left by a process that no longer
+/// exists (killed with SIGKILL) is taken over.
+class FolderLock {
+public:
+  explicit FolderLock(const std::filesystem::path& folder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+private:
+  std::filesystem::path file_;
+};
+
 /// True when `folder` holds an earlier run's results (its summary.json or scenario.toml).
 bool holds_run_results(const std::filesystem::path& folder);
 

@@ -131,6 +131,37 @@ class PipelineTest(unittest.TestCase):
     def test_sigterm(self):
         self.interrupt(signal.SIGTERM, EXIT_SIGTERM)
 
+    def test_folder_held_by_a_live_run_is_refused(self):
+        """A second run (even with --overwrite) or a resume into the folder of a run still writing is
+        bad input naming that process, and deletes nothing; a lock left by a killed run is taken over."""
+        out = self.tmp / "out"
+        items = REDUCED[1:] + ['run.end_time="2 s"', 'run.output_interval="1 s"']
+        process = subprocess.Popen([BRISANCE, "run", str(QUICKSTART), "-o", str(out), *sets(items)],
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            deadline = time.time() + 60
+            while not (out / "fields.pvd").exists() and time.time() < deadline:  # the loop has started
+                time.sleep(0.05)
+            self.assertTrue((out / ".brisance-lock").is_file(), "a running run holds its folder")
+            for args in (["run", QUICKSTART, "-o", out, "--overwrite", *sets(REDUCED)], ["resume", out]):
+                second = brisance(*args)
+                self.assertExit(second, EXIT_BAD_INPUT)
+                self.assertIn(f"another brisance run (process {process.pid})", second.stderr)
+            self.assertTrue((out / "energy.csv").is_file(), "the live run's files are untouched")
+            self.assertIsNone(process.poll(), "the first run goes on")
+        finally:
+            process.send_signal(signal.SIGTERM)
+            process.communicate(timeout=120)
+        self.assertEqual(process.returncode, EXIT_SIGTERM)
+        self.assertFalse((out / ".brisance-lock").exists(), "the lock goes with the run")
+        # A lock whose process is gone (a run killed with SIGKILL) does not hold the folder.
+        gone = subprocess.Popen(["true"])
+        gone.wait()  # reaped: no process has that id now
+        (out / ".brisance-lock").write_text(f"{gone.pid}\n")
+        third = brisance("run", QUICKSTART, "-o", out, "--overwrite", *sets(REDUCED))
+        self.assertExit(third, 0)
+        self.assertFalse((out / ".brisance-lock").exists())
+
     def test_sigint(self):
         self.interrupt(signal.SIGINT, EXIT_SIGINT)
 
