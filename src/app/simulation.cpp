@@ -13,6 +13,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 
 #include "analysis/fragments.hpp"
 #include "app/bonded_particle_run.hpp"
@@ -87,7 +88,8 @@ SetupSummary check_setup(const scenario::Scenario& scenario) {
   fdem::Solver solver(scenario::build_model(scenario, scenario::build_mesh(scenario)));
   locate_probes(scenario, solver);
   if (!scenario.joint_sets.empty()) scenario::fdem_joint_network(scenario, solver);  // the joint network, as the run makes it
-  if (scenario.in_situ) plan_in_situ(scenario, solver);
+  std::optional<InSituPlan> in_situ;
+  if (scenario.in_situ) in_situ = plan_in_situ(scenario, solver);
   summary.triangles = solver.triangles().size();
   summary.nodes = solver.nodes().size();
   summary.joints = solver.joints().size();
@@ -127,6 +129,23 @@ SetupSummary check_setup(const scenario::Scenario& scenario) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (timed_steps > 0)
     summary.estimated_seconds = seconds / static_cast<double>(timed_steps) * static_cast<double>(summary.steps);
+
+  // The relaxation's steps with its scaled masses, timed the same way. Its length is not known
+  // before it converges: the seed 001 cases converged at the ramp plus 4.8 transits L/c_p (the
+  // hold time is one transit), so ramp + 5 transits is the estimate.
+  if (in_situ && in_situ->relax) {
+    const insitu::RelaxationSettings& settings = in_situ->settings;
+    solver.set_static_forces(in_situ->forces);
+    solver.begin_relaxation(settings.damping_rate, settings.scale_masses);
+    summary.relaxation_time_step = solver.time_step();
+    summary.relaxation_steps =
+        static_cast<std::int64_t>(std::ceil((settings.ramp_time + 5.0 * settings.hold_time) / summary.relaxation_time_step));
+    const auto relax_start = std::chrono::steady_clock::now();
+    for (int n = 0; n < 20; ++n) solver.step();
+    const double relax_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - relax_start).count();
+    summary.relaxation_seconds = relax_seconds / 20.0 * static_cast<double>(summary.relaxation_steps);
+    solver.end_relaxation();
+  }
   return summary;
 }
 

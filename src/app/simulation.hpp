@@ -37,11 +37,17 @@ void resume_simulation(const RunOptions& options);
 /// Sizes of a scenario's model and what a run of it costs, from a full set-up and a few timed steps.
 struct SetupSummary {
   std::size_t triangles = 0, nodes = 0, joints = 0;
-  double time_step = 0.0;             ///< [s]
-  std::int64_t steps = 0;             ///< to end_time
-  double estimated_seconds = 0;       ///< wall time of the steps, from timed steps of intact rock: a lower bound
-                                      ///< (fracture and contact make steps slower); 0 when not estimated
-  double output_bytes = 0;            ///< fields, probes.csv, energy.csv, gas.csv together (estimate)
+  double time_step = 0.0;        ///< [s]
+  std::int64_t steps = 0;        ///< to end_time
+  double estimated_seconds = 0;  ///< wall time of the steps, from timed steps of intact rock: a lower bound
+                                 ///< (fracture and contact make steps slower); 0 when not estimated
+  double output_bytes = 0;       ///< fields, probes.csv, energy.csv, gas.csv together (estimate)
+  /// The in-situ relaxation before the blast (0 without one): its time step with scaled masses [s],
+  /// the steps to about ramp_time + 5 L/c_p (where the measured cases converged; the criterion
+  /// decides in the run) and their wall time from timed relaxation steps [s].
+  double relaxation_time_step = 0.0;
+  std::int64_t relaxation_steps = 0;
+  double relaxation_seconds = 0.0;
   std::size_t particles = 0;          ///< bonded_particles: the expected disk count (the packing is not made)
   std::vector<std::string> warnings;  ///< delays after end_time, an output volume above output_size_warning
 };

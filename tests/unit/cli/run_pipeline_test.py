@@ -295,6 +295,12 @@ class PipelineTest(unittest.TestCase):
         self.assertExit(huge, 0)
         self.assertIn("GB", huge.stdout)
         self.assertIn("warning", huge.stdout)
+        # With an in-situ stress the relaxation comes first, and check says what it costs.
+        self.assertNotIn("in-situ relaxation", result.stdout)
+        stressed = brisance("check", QUICKSTART, *sets(REDUCED + ['in_situ.horizontal="10 MPa"', 'in_situ.vertical="10 MPa"']))
+        self.assertExit(stressed, 0)
+        self.assertRegex(stressed.stdout, r"in-situ relaxation first: about [1-9]\d* steps of [0-9.e+-]+ s \(scaled masses\), "
+                                          r"about [0-9.e+-]+ s of wall time")
 
 
 if __name__ == "__main__":
