@@ -205,10 +205,7 @@ void BlastDisc9kRun(benchmark::State& state) {
     total_steps += static_cast<double>(steps);
     searches += static_cast<double>(solver->contact_search()->search_count());
     pairs += static_cast<double>(solver->contact_search()->pair_list().pairs.size());
-    const fdem::Solver::PhaseTimes& times = solver->phase_times();
-    phases.triangles += times.triangles, phases.joints += times.joints, phases.contact_search += times.contact_search;
-    phases.contact_forces += times.contact_forces, phases.integrate += times.integrate;
-    phases.other += times.other, phases.gas += times.gas, phases.wait += times.wait;
+    phases += solver->phase_times();
   }
   report_phases(state, fdem::Solver::PhaseTimes{}, phases, total_steps);
   state.counters["steps"] = total_steps / static_cast<double>(state.iterations());

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "contact/contact_search.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -14,19 +16,14 @@ ContactSearch::ContactSearch(double buffer, ExclusionPredicate excluded) : buffe
 
 bool ContactSearch::needs_search(std::span<const double> x, std::span<const double> y, std::size_t triangle_count) const {
   if (!valid_ || triangle_count != reference_triangles_ || x.size() != reference_x_.size()) return true;
-  const double limit = 0.5 * buffer_;
-  const double* __restrict px = x.data();
-  const double* __restrict py = y.data();
-  const double* __restrict rx = reference_x_.data();
-  const double* __restrict ry = reference_y_.data();
   const auto count = static_cast<std::int64_t>(x.size());
-  std::int64_t moved = 0;
-  // Per-axis motion suffices because the boxes are per-axis (see the header). Written as
-  // "not within the limit" so that a NaN position counts as moved.
-#pragma omp parallel for schedule(static) reduction(+ : moved) if (count > 20000)
-  for (std::int64_t i = 0; i < count; ++i)
-    moved += !(std::abs(px[i] - rx[i]) <= limit && std::abs(py[i] - ry[i]) <= limit) ? 1 : 0;
-  return moved > 0;
+  int moved = 0;
+#pragma omp parallel reduction(| : moved) if (count > 20000)
+  {
+    const std::int64_t threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    moved |= moved_in_range(x.data(), y.data(), count * thread / threads, count * (thread + 1) / threads) ? 1 : 0;
+  }
+  return moved != 0;
 }
 
 bool ContactSearch::moved_in_range(const double* x, const double* y, std::int64_t begin, std::int64_t end) const {
@@ -37,7 +34,8 @@ bool ContactSearch::moved_in_range(const double* x, const double* y, std::int64_
   const double* __restrict rx = reference_x_.data();
   const double* __restrict ry = reference_y_.data();
   int moved = 0;
-  // Written as "not within the limit" so that a NaN position counts as moved.
+  // Per-axis motion suffices because the boxes are per-axis (see the header). Written as "not
+  // within the limit" so that a NaN position counts as moved.
 #pragma omp simd reduction(| : moved)
   for (std::int64_t i = begin; i < end; ++i)
     moved |= !(std::abs(px[i] - rx[i]) <= limit && std::abs(py[i] - ry[i]) <= limit) ? 1 : 0;

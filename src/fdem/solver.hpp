@@ -109,6 +109,11 @@ public:
     double gas = 0.0, triangles = 0.0, joints = 0.0, contact_search = 0.0, contact_forces = 0.0, integrate = 0.0, other = 0.0;
     /// The first thread waiting for the others in the step's parallel region (their share took longer).
     double wait = 0.0;
+    PhaseTimes& operator+=(const PhaseTimes& more) {
+      gas += more.gas, triangles += more.triangles, joints += more.joints, contact_search += more.contact_search;
+      contact_forces += more.contact_forces, integrate += more.integrate, other += more.other, wait += more.wait;
+      return *this;
+    }
   };
   const PhaseTimes& phase_times() const { return phase_times_; }
   const NodeArrays& nodes() const { return nodes_; }

@@ -102,7 +102,8 @@ void Solver::label_fan(std::int32_t vertex) {
   // the vertex has it on its edge): a flood fill from each unlabelled triangle. About six each.
   const std::int32_t first = fan_first_[vertex], end = fan_first_[vertex + 1];
   for (std::int32_t i = first; i < end; ++i) fan_component_[i] = -1;
-  std::int32_t stack[64];
+  // Each entry is pushed once, when labelled: the stack never holds more than the fan.
+  std::vector<std::int32_t> stack(static_cast<std::size_t>(end - first));
   for (std::int32_t seed = first; seed < end; ++seed) {
     if (fan_component_[seed] >= 0) continue;
     fan_component_[seed] = seed - first;
@@ -117,7 +118,7 @@ void Solver::label_fan(std::int32_t vertex) {
         for (std::int32_t k = first; k < end; ++k)
           if (fan_triangles_[k] == other && fan_component_[k] < 0) {
             fan_component_[k] = seed - first;
-            if (depth < 64) stack[depth++] = k;
+            stack[depth++] = k;
           }
       }
     }

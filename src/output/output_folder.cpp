@@ -3,12 +3,12 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
 
 #include "core/error.hpp"
 
@@ -18,42 +18,41 @@ bool holds_run_results(const std::filesystem::path& folder) {
   return std::filesystem::exists(folder / "summary.json") || std::filesystem::exists(folder / "scenario.toml");
 }
 
-namespace {
-
-/// True if a process with this id exists (kill with signal 0 probes without sending anything).
-bool process_alive(long pid) { return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
-
-}  // namespace
-
 FolderLock::FolderLock(const std::filesystem::path& folder) : file_(folder / folder_lock_name) {
   if (std::filesystem::exists(folder) && !std::filesystem::is_directory(folder))
     throw InputError(fmt::format("-o {}: exists and is not a folder", folder.string()));
   std::filesystem::create_directories(folder);
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    const int descriptor = open(file_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-    if (descriptor >= 0) {
-      const std::string pid = fmt::format("{}\n", static_cast<long>(getpid()));
-      const bool written = write(descriptor, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size());
-      close(descriptor);
-      if (!written) break;
-      return;
-    }
-    if (errno != EEXIST) break;
-    long holder = 0;
-    std::ifstream(file_) >> holder;
-    if (process_alive(holder))
-      throw InputError(
-          fmt::format("-o {}: another brisance run (process {}) is writing this folder; wait until it "
-                      "ends, or choose another folder (remove {} only if no such run exists)",
-                      folder.string(), holder, file_.string()));
-    std::filesystem::remove(file_);  // left by a run that was killed: take it over
+  // An advisory lock (flock) on the file, not the file's existence: the kernel releases it when
+  // the process ends however it ends, so a run killed with SIGKILL leaves nothing that holds the
+  // folder, and two runs starting together cannot both take it.
+  descriptor_ = open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (descriptor_ < 0)
+    throw InputError(fmt::format("-o {}: cannot create {} ({})", folder.string(), file_.string(), std::strerror(errno)));
+  if (flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
+    char text[32] = {};
+    const ssize_t length = pread(descriptor_, text, sizeof text - 1, 0);
+    close(descriptor_);
+    descriptor_ = -1;
+    const long holder = length > 0 ? std::strtol(text, nullptr, 10) : 0;
+    throw InputError(
+        fmt::format("-o {}: another brisance run (process {}) is writing this folder; wait until it ends, "
+                    "or choose another folder",
+                    folder.string(), holder));
   }
-  throw InputError(fmt::format("-o {}: cannot create {} ({})", folder.string(), file_.string(), std::strerror(errno)));
+  const std::string pid = fmt::format("{}\n", static_cast<long>(getpid()));
+  if (ftruncate(descriptor_, 0) != 0 || pwrite(descriptor_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    close(descriptor_);
+    descriptor_ = -1;
+    throw InputError(fmt::format("-o {}: cannot write {} ({})", folder.string(), file_.string(), std::strerror(errno)));
+  }
 }
 
 FolderLock::~FolderLock() {
+  if (descriptor_ < 0) return;
+  // Removed while still locked, so that a run that opens the name afterwards makes a new file.
   std::error_code ignored;
   std::filesystem::remove(file_, ignored);
+  close(descriptor_);
 }
 
 void prepare_output_folder(const std::filesystem::path& folder, bool overwrite) {

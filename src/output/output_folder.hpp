@@ -19,11 +19,12 @@ inline constexpr std::string_view run_output_names[] = {
 /// run ends, so a finished run leaves only run_output_names behind.
 inline constexpr std::string_view folder_lock_name = ".brisance-lock";
 
-/// Holds a run's output folder for the life of the object: creates the folder and, atomically,
-/// `folder_lock_name` in it with this process's id. A second run (or --overwrite, or resume) into a
-/// folder that a live process holds is refused with InputError naming that process, so that one
-/// run can never delete or interleave with another's files. A lock left by a process that no longer
-/// exists (killed with SIGKILL) is taken over.
+/// Holds a run's output folder for the life of the object: creates the folder and
+/// `folder_lock_name` in it, locks that file (flock, exclusive) and writes this process's id into
+/// it. A second run (or --overwrite, or resume) into a folder that a live process holds is refused
+/// with InputError naming that process, so that one run can never delete or interleave with
+/// another's files. The kernel drops the lock when the process ends, however it ends, so a file
+/// left by a killed run holds nothing.
 class FolderLock {
 public:
   explicit FolderLock(const std::filesystem::path& folder);
@@ -33,6 +34,7 @@ public:
 
 private:
   std::filesystem::path file_;
+  int descriptor_ = -1;  ///< the open, locked file
 };
 
 /// True when `folder` holds an earlier run's results (its summary.json or scenario.toml).
