@@ -5,7 +5,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PACKAGES = g++ cmake make pkg-config libgmsh-dev libtomlplusplus-dev libcli11-dev libfmt-dev \
-           nlohmann-json3-dev libcairo2-dev libgtest-dev libbenchmark-dev python3-numpy python3-meshio clang-format
+           nlohmann-json3-dev libeigen3-dev libsuitesparse-dev libcairo2-dev libgtest-dev libbenchmark-dev python3-numpy python3-meshio clang-format
 
 .PHONY: all deps configure build demo test test-all bench format clean
 

@@ -68,40 +68,63 @@ InSituPlan plan_in_situ(const scenario::Scenario& scenario, const fdem::Solver& 
   settings.critical_speed = insitu::critical_speed(plan.stress, 0.5 * (*y_min + *y_max), spec.velocity_ratio, solver.rock());
   settings.damping_rate = insitu::damping_rate(spec.damping_ratio, extent, solver.rock());
   settings.scale_masses = spec.mass_scaling;
+  plan.static_solve = spec.static_solve;
   return plan;
 }
 
-insitu::RelaxationResult apply_in_situ(const InSituPlan& plan, fdem::Solver& solver) {
+InSituOutcome apply_in_situ(const InSituPlan& plan, fdem::Solver& solver) {
   solver.set_static_forces(plan.forces);
+  InSituOutcome outcome;
   if (!plan.relax) {
-    insitu::RelaxationResult nothing;
-    nothing.converged = true;
-    return nothing;
+    outcome.relaxation.converged = true;
+    return outcome;
+  }
+  insitu::RelaxationSettings settings = plan.settings;
+  if (plan.static_solve) {
+    outcome.static_solve = insitu::solve_static_equilibrium(solver);
+    // At (or near) equilibrium already: the forces stay fully on, and the relaxation that confirms
+    // the state static (or finishes what the solve could not) needs no ramp.
+    const insitu::StaticResult& solve = *outcome.static_solve;
+    if (solve.applicable) {
+      settings.max_time -= settings.ramp_time, settings.ramp_time = 0.0;
+      if (solve.converged) settings.hold_time *= insitu::hold_transits_after_static_solve / insitu::hold_transits;
+      fmt::print(stderr,
+                 "in-situ static solve: {} unknowns, factor {:.3g} s ({:.3g} M nonzeros), {} iterations, residual {:.2e} "
+                 "of the largest load{}\n",
+                 solve.unknowns, solve.factor_seconds, static_cast<double>(solve.factor_nonzeros) * 1e-6, solve.iterations,
+                 solve.residual_ratio, solve.converged ? "" : " (not converged: the relaxation goes on from there)");
+    } else {
+      fmt::print(stderr, "in-situ static solve not applicable: {}; relaxing from rest\n", solve.reason);
+    }
   }
   // The relaxation has no end time to show a percent of: its progress line gives the speed it
   // has to fall below instead (a fine mesh can relax for many minutes before the blast starts).
-  output::ProgressLine progress(true, plan.settings.max_time);
-  insitu::RelaxationSettings settings = plan.settings;
+  output::ProgressLine progress(true, settings.max_time);
   settings.on_check = [&](double time, std::int64_t steps, double max_speed) {
     progress.update_text(
         fmt::format("in-situ relaxation: t = {:.4e} s (ramp {:.3g} s)  step {}  largest speed {:.3g} m/s, "
                     "converged below {:.3g} m/s",
-                    time, plan.settings.ramp_time, steps, max_speed, plan.settings.critical_speed));
+                    time, settings.ramp_time, steps, max_speed, settings.critical_speed));
   };
-  const insitu::RelaxationResult result = insitu::relax(solver, settings);
+  outcome.ramp_time = settings.ramp_time, outcome.max_time = settings.max_time, outcome.hold_time = settings.hold_time;
+  outcome.relaxation = insitu::relax(solver, settings);
   progress.finish();
-  return result;
+  return outcome;
 }
 
 void run_in_situ_stage(const scenario::Scenario& scenario, fdem::Solver& solver, const std::filesystem::path& output_folder,
                        nlohmann::json& summary) {
   const auto start = std::chrono::steady_clock::now();
   const InSituPlan plan = plan_in_situ(scenario, solver);
-  const insitu::RelaxationResult result = apply_in_situ(plan, solver);
+  const InSituOutcome outcome = apply_in_situ(plan, solver);
+  const insitu::RelaxationResult& result = outcome.relaxation;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   output::write_state_vtu(solver, output_folder / "insitu.vtu");
-  report::write_stress_map(solver, fmt::format("{} - in-situ stress after {} relaxation steps", scenario.name, result.steps),
-                           output_folder / "insitu.png");
+  report::write_stress_map(
+      solver,
+      fmt::format("{} - in-situ stress after {}{} relaxation steps", scenario.name,
+                  outcome.static_solve && outcome.static_solve->applicable ? "a static solve and " : "", result.steps),
+      output_folder / "insitu.png");
   const scenario::InSituSpec& spec = *scenario.in_situ;
   summary["in_situ"] = {{"horizontal", spec.stress.horizontal},
                         {"vertical", spec.stress.vertical},
@@ -110,8 +133,9 @@ void run_in_situ_stage(const scenario::Scenario& scenario, fdem::Solver& solver,
                         {"relaxed", plan.relax},
                         {"steps", result.steps},
                         {"time", result.time},
-                        {"ramp_time", plan.settings.ramp_time},
-                        {"max_time", plan.settings.max_time},
+                        {"ramp_time", outcome.ramp_time},
+                        {"max_time", outcome.max_time},
+                        {"hold_time", outcome.hold_time},
                         {"damping_rate", plan.settings.damping_rate},
                         {"mass_scaling", plan.settings.scale_masses},
                         {"largest_mass_scale", result.largest_mass_scale},
@@ -120,6 +144,24 @@ void run_in_situ_stage(const scenario::Scenario& scenario, fdem::Solver& solver,
                         {"critical_speed", plan.settings.critical_speed},
                         {"converged", result.converged},
                         {"wall_seconds", wall}};
+  summary["in_situ"]["method"] = plan.static_solve ? "static" : "relaxation";
+  if (outcome.static_solve) {
+    const insitu::StaticResult& solve = *outcome.static_solve;
+    nlohmann::json& block = summary["in_situ"]["static_solve"];
+    block = {{"applicable", solve.applicable}};
+    if (!solve.applicable)
+      block["reason"] = solve.reason;
+    else
+      block.update({{"converged", solve.converged},
+                    {"iterations", solve.iterations},
+                    {"residual_ratio", solve.residual_ratio},
+                    {"largest_displacement", solve.largest_displacement},
+                    {"unknowns", solve.unknowns},
+                    {"factor_nonzeros", solve.factor_nonzeros},
+                    {"assembly_seconds", solve.assembly_seconds},
+                    {"factor_seconds", solve.factor_seconds},
+                    {"iteration_seconds", solve.iteration_seconds}});
+  }
   if (result.interrupted) {
     const int signal = pending_interrupt().value_or(0);
     throw InterruptedError(interrupt_exit_code(signal),

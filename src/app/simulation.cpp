@@ -132,14 +132,17 @@ SetupSummary check_setup(const scenario::Scenario& scenario) {
 
   // The relaxation's steps with its scaled masses, timed the same way. Its length is not known
   // before it converges: the seed 001 cases converged at the ramp plus 4.8 transits L/c_p (the
-  // hold time is one transit), so ramp + 5 transits is the estimate.
+  // hold time is one transit), so ramp + 5 transits is the estimate; after a static solve, it is
+  // a tenth of the hold time (the solve itself is not timed here).
   if (in_situ && in_situ->relax) {
     const insitu::RelaxationSettings& settings = in_situ->settings;
     solver.set_static_forces(in_situ->forces);
     solver.begin_relaxation(settings.damping_rate, settings.scale_masses);
     summary.relaxation_time_step = solver.time_step();
-    summary.relaxation_steps =
-        static_cast<std::int64_t>(std::ceil((settings.ramp_time + 5.0 * settings.hold_time) / summary.relaxation_time_step));
+    const double relaxation_time = in_situ->static_solve
+                                       ? settings.hold_time * insitu::hold_transits_after_static_solve / insitu::hold_transits
+                                       : settings.ramp_time + 5.0 * settings.hold_time;
+    summary.relaxation_steps = static_cast<std::int64_t>(std::ceil(relaxation_time / summary.relaxation_time_step));
     const auto relax_start = std::chrono::steady_clock::now();
     for (int n = 0; n < 20; ++n) solver.step();
     const double relax_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - relax_start).count();

@@ -234,8 +234,9 @@ int main(int argc, char** argv) {
           "contact slow the steps), about {:.3g} MB of output\n",
           setup.steps, setup.estimated_seconds, omp_get_max_threads(), setup.output_bytes / 1e6);
       if (setup.relaxation_steps > 0)
-        fmt::print("in-situ relaxation first: about {} steps of {:.3g} s (scaled masses), about {:.3g} s of wall time\n",
-                   setup.relaxation_steps, setup.relaxation_time_step, setup.relaxation_seconds);
+        fmt::print("in-situ stress first: {}about {} relaxation steps of {:.3g} s (scaled masses), about {:.3g} s of wall time\n",
+                   scenario.in_situ->static_solve ? "a static solve, then " : "", setup.relaxation_steps,
+                   setup.relaxation_time_step, setup.relaxation_seconds);
       for (const std::string& warning : setup.warnings) fmt::print("warning: {}\n", warning);
       return 0;
     }

@@ -169,6 +169,17 @@ public:
   /// Ends the relaxation: time and step count restart at 0, pressure loads and joints act normally,
   /// the true masses and their time step are back.
   void end_relaxation();
+  /// Puts the nodes at rest at positions a static solve found (insitu/static_equilibrium.hpp), with
+  /// the static forces fully on: the forces' work Σ f·Δx counts as external work, and what the new
+  /// state does not store (strain and joint penalty energy) as relaxation damping, which is what a
+  /// dynamic relaxation that reached the same state would have dissipated; the balance holds.
+  void place_at_rest(const std::vector<double>& x, const std::vector<double>& y);
+  /// The nodal velocity constraints of the fixed and roller sides.
+  const std::vector<NodeConstraint>& constraints() const { return constraints_; }
+  /// The nodes of each kinematic body (their velocities are prescribed).
+  const std::vector<std::vector<std::int32_t>>& body_nodes() const { return body_nodes_; }
+  /// Penalty energy the intact joints store at the current positions [J/m].
+  double joint_penalty_energy() const;
   /// Largest relaxation mass scale factor in use (1 when none).
   double largest_mass_scale() const;
   bool relaxing() const { return relaxing_; }

@@ -76,6 +76,39 @@ void Solver::end_relaxation() {
   time_step_ = safety * stable_.critical;
 }
 
+double Solver::joint_penalty_energy() const {
+  const auto count = static_cast<std::int64_t>(joints_.nodes.size());
+  return core::deterministic_sum<double>(count, energy_chunk, [&](std::int64_t begin, std::int64_t end) {
+    double total = 0.0;
+    for (std::int64_t j = begin; j < end; ++j) {
+      if (joints_.broken[j]) continue;
+      double fx[4], fy[4], stored = 0.0;
+      fracture::elastic_joint_forces(nodes_.x.data(), nodes_.y.data(), joints_.nodes[j], joints_.inverse_length[j],
+                                     joints_.strength[j], joints_.constants, fx, fy, 1, stored);
+      total += stored;
+    }
+    return total;
+  });
+}
+
+void Solver::place_at_rest(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != nodes_.size() || y.size() != nodes_.size())
+    throw std::invalid_argument(
+        fmt::format("place_at_rest: {} and {} positions for {} nodes", x.size(), y.size(), nodes_.size()));
+  const double stored_before = strain_energy() + joint_penalty_energy();
+  double work = 0.0;
+  for (const StaticNodalForce& force : static_forces_)
+    work += static_force_scale_ *
+            (force.fx * (x[force.node] - nodes_.x[force.node]) + force.fy * (y[force.node] - nodes_.y[force.node]));
+  nodes().x = x;
+  nodes_.y = y;
+  std::fill(nodes_.vx.begin(), nodes_.vx.end(), 0.0);
+  std::fill(nodes_.vy.begin(), nodes_.vy.end(), 0.0);
+  const double stored_after = strain_energy() + joint_penalty_energy();
+  work_total_ += work;
+  damping_total_ += work - (stored_after - stored_before);
+}
+
 double Solver::largest_mass_scale() const {
   return mass_scale_.empty() ? 1.0 : *std::max_element(mass_scale_.begin(), mass_scale_.end());
 }

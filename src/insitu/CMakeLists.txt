@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(brisance_insitu STATIC ${sources})
-target_link_libraries(brisance_insitu PUBLIC brisance_fdem)
+target_link_libraries(brisance_insitu PUBLIC brisance_fdem PRIVATE Eigen3::Eigen CHOLMOD::CHOLMOD)

@@ -35,6 +35,11 @@ struct RelaxationSettings {
 inline constexpr double default_ramp_transits = 4.0;
 inline constexpr double default_relaxation_transits = 200.0;
 inline constexpr double hold_transits = 1.0;
+/// After a converged static solve the relaxation only confirms that the state stays at rest: no
+/// mode rings, so no turning point can pass for convergence, and a local residual shows as speed
+/// within a few periods of its elements. A tenth of a transit spans the periods of every element
+/// and of every zone up to a tenth of the model.
+inline constexpr double hold_transits_after_static_solve = 0.1;
 
 /// What the relaxation did.
 struct RelaxationResult {

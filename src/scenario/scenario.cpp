@@ -333,6 +333,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     if (in_situ.ramp_time && in_situ.max_time && *in_situ.max_time <= *in_situ.ramp_time)
       s.fail("max_time", "'max_time' must exceed 'ramp_time'");
     in_situ.mass_scaling = s.boolean("mass_scaling");
+    in_situ.static_solve = s.string("method") == "static";
     in_situ.damping_ratio = s.number("damping_ratio");
     if (in_situ.damping_ratio < 0.0) s.fail("damping_ratio", "'damping_ratio' must not be negative");
     scenario.locations["in_situ"] = s.where("horizontal");

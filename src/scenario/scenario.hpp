@@ -80,6 +80,7 @@ struct InSituSpec {
   std::optional<double> max_time;   ///< [s]; default ramp_time + 200 L/c_p
   double damping_ratio = 1.0;       ///< ξ of the mass-proportional damping
   bool mass_scaling = true;         ///< relax with selectively scaled masses (Solver::begin_relaxation)
+  bool static_solve = true;         ///< `method = "static"`: solve K u = f first (insitu/static_equilibrium.hpp)
 };
 
 /// Which engine runs the scenario ([solver] method).
@@ -134,7 +135,7 @@ struct Scenario {
   std::map<std::string, explosive::ChapmanJouguetCharge> explosives;  ///< user-defined [explosive.NAME]
   std::vector<LoadSpec> loads;
   std::optional<GasSpec> gas;         ///< detonation gas after the pulse
-  std::optional<InSituSpec> in_situ;  ///< in-situ stress by dynamic relaxation before the blast
+  std::optional<InSituSpec> in_situ;  ///< in-situ stress (static solve, dynamic relaxation) before the blast
   RunSpec run;
   std::vector<analysis::Probe> probes;
   std::string toml_text;  ///< the document with overrides, as run

@@ -270,6 +270,11 @@ ParameterSchema make_schema() {
          "growth of sigma_v with depth below the top of the domain "
          "(e.g. rho g = 27 kPa/m), balanced by an equal downward "
          "body force kept on during the blast");
+  text("in_situ.method", "static",
+       "static: solve the equilibrium K u = f of the intact mesh directly (CHOLMOD), then confirm it by dynamic "
+       "relaxation held for one transit L/c_p; relaxation: dynamic relaxation from rest alone (seed 001 section 2.3), "
+       "which static falls back to when joints are already broken",
+       {"static", "relaxation"});
   number("in_situ.velocity_ratio", D::dimensionless, "0.001",
          "psi of the relaxation criterion v_cr = psi "
          "min(sigma_1, sigma_2)/(rho c_p) (seed 001 eq. 9)");

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """End-to-end test of the in-situ stage: runs examples/in_situ/scenario.toml and checks insitu.vtu,
-insitu.png, the summary's in_situ block, the blast starting from the relaxed state, and the exit
+insitu.png, the summary's in_situ block (static solve by default), the blast starting from the
+relaxed state, and the exit
 codes of a relaxation that does not converge (3) and of a bad [in_situ] value (2).
 
 Usage: /usr/bin/python3 tests/unit/cli/in_situ_cli_test.py /path/to/brisance [unittest options]
@@ -51,6 +52,13 @@ class InSituExampleTest(unittest.TestCase):
         self.assertGreater(block["steps"], 0)
         self.assertLess(block["max_speed"], block["critical_speed"])
         self.assertEqual(block["vertical"], 30e6, "in_situ.vertical is reported in Pa, compression positive")
+        # The default method: a static solve, then a short relaxation (no ramp) that confirms it.
+        self.assertEqual(block["method"], "static")
+        solve = block["static_solve"]
+        self.assertTrue(solve["applicable"] and solve["converged"], solve)
+        self.assertLess(solve["residual_ratio"], 1e-6)
+        self.assertEqual(block["ramp_time"], 0.0)
+        self.assertIn("in-situ static solve", self.result.stderr)
         self.assertGreater(summary["run"]["steps"], 0)
         # Far from the hole the relaxed stress is the far field, tension positive: (-10, -30) MPa.
         state = meshio.read(self.out / "insitu.vtu")
@@ -66,8 +74,8 @@ class InSituExampleTest(unittest.TestCase):
 
     def test_not_converged_is_numerical_failure(self):
         out = self.tmp / "short"
-        result = brisance("run", EXAMPLE, "-o", out, "--set", 'in_situ.ramp_time="0.1 ms"', "--set",
-                          'in_situ.max_time="0.2 ms"', cwd=self.tmp)
+        result = brisance("run", EXAMPLE, "-o", out, "--set", 'in_situ.method="relaxation"', "--set",
+                          'in_situ.ramp_time="0.1 ms"', "--set", 'in_situ.max_time="0.2 ms"', cwd=self.tmp)
         self.assertEqual(result.returncode, 3, describe(result))
         self.assertIn("did not converge", result.stderr)
         summary = json.loads((out / "summary.json").read_text())

@@ -14,6 +14,7 @@ Usage: /usr/bin/python3 tests/unit/cli/run_pipeline_test.py /path/to/brisance
 """
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -296,11 +297,19 @@ class PipelineTest(unittest.TestCase):
         self.assertIn("GB", huge.stdout)
         self.assertIn("warning", huge.stdout)
         # With an in-situ stress the relaxation comes first, and check says what it costs.
-        self.assertNotIn("in-situ relaxation", result.stdout)
+        self.assertNotIn("in-situ stress", result.stdout)
         stressed = brisance("check", QUICKSTART, *sets(REDUCED + ['in_situ.horizontal="10 MPa"', 'in_situ.vertical="10 MPa"']))
         self.assertExit(stressed, 0)
-        self.assertRegex(stressed.stdout, r"in-situ relaxation first: about [1-9]\d* steps of [0-9.e+-]+ s \(scaled masses\), "
-                                          r"about [0-9.e+-]+ s of wall time")
+        pattern = (r"in-situ stress first: {}about ([1-9]\d*) relaxation steps of [0-9.e+-]+ s \(scaled masses\), "
+                   r"about [0-9.e+-]+ s of wall time")
+        after_solve = re.search(pattern.format(r"a static solve, then "), stressed.stdout)
+        self.assertIsNotNone(after_solve, stressed.stdout)
+        # Dynamic relaxation alone ramps the load up first: more steps than the hold after a solve.
+        relaxed = brisance("check", QUICKSTART, *sets(REDUCED + ['in_situ.horizontal="10 MPa"', 'in_situ.vertical="10 MPa"',
+                                                                'in_situ.method="relaxation"']))
+        alone = re.search(pattern.format(""), relaxed.stdout)
+        self.assertIsNotNone(alone, relaxed.stdout)
+        self.assertGreater(int(alone.group(1)), 4 * int(after_solve.group(1)))
 
 
 if __name__ == "__main__":

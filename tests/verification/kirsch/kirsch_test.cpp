@@ -6,9 +6,10 @@
 //   σ_rr = S̄ (1 − a²/r²) + ΔS (1 − 4a²/r² + 3a⁴/r⁴) cos 2θ,
 //   σ_θθ = S̄ (1 + a²/r²) − ΔS (1 + 3a⁴/r⁴) cos 2θ,
 // so the wall's hoop stress is 3S_y − S_x on the x axis and 3S_x − S_y on the y axis.
-// Brisance relaxes S_x = 10 MPa, S_y = 30 MPa (seed 001, section 4.1.2) applied as tractions on the
-// non-reflecting sides of a square 40 a wide by dynamic relaxation, and the relaxed element stresses
-// are compared with these closed forms.
+// Brisance brings S_x = 10 MPa, S_y = 30 MPa (seed 001, section 4.1.2), applied as tractions on the
+// non-reflecting sides of a square 40 a wide, into the model by each in-situ method (a static solve
+// confirmed by relaxation; dynamic relaxation alone), and the element stresses are compared with
+// these closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,7 +92,9 @@ double fitted_wall_hoop(const std::vector<PolarSample>& samples, double axis) {
   return value;
 }
 
-TEST(Kirsch, RelaxedStressAroundAHoleMatchesTheClosedForm) {
+class Kirsch : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Kirsch, InSituStressAroundAHoleMatchesTheClosedForm) {
   Case c(std::string(sandstone_toml) + R"(
 [domain]
 width = "2 m"
@@ -105,13 +108,14 @@ size_max = "40 mm"
 [in_situ]
 horizontal = "10 MPa"
 vertical = "30 MPa"
-)" + non_reflecting_sides_toml +
+method = ")" +
+         GetParam() + "\"\n" + non_reflecting_sides_toml +
          R"(
 [run]
 end_time = "1 ms"
 )");
   const app::InSituPlan plan = app::plan_in_situ(c.scenario, c.solver);
-  const insitu::RelaxationResult result = app::apply_in_situ(plan, c.solver);
+  const insitu::RelaxationResult result = app::apply_in_situ(plan, c.solver).relaxation;
   ASSERT_TRUE(result.converged) << "max speed " << result.max_speed << " m/s after " << result.steps << " steps";
   std::printf("relaxation: %lld steps, %.3f ms, max speed %.3g m/s (v_cr %.3g m/s), %zu triangles\n",
               static_cast<long long>(result.steps), result.time * 1e3, result.max_speed, plan.settings.critical_speed,
@@ -152,6 +156,8 @@ end_time = "1 ms"
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, Kirsch, ::testing::Values("static", "relaxation"));
 
 }  // namespace
 }  // namespace brisance::verification
