@@ -3,7 +3,7 @@
 /// The interface between the rock and a detonation-gas model: what the model sees of the rock
 /// each step (hole and crack volumes), and what it returns (the pressure on each hole wall and on
 /// the faces of each broken joint). Models: ConstantFrontGas (seed 001, gas/constant_front_gas.hpp);
-/// the porous-flow model of seed 000 is to slot in behind the same interface.
+/// the porous-flow model of seed 000 (its flow: gas/porous_flow.hpp) is to slot in behind the same interface.
 #include <array>
 #include <cstdint>
 #include <span>

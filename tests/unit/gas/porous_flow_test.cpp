@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The seed 000 porous gas flow (gas/porous_flow.hpp) against closed forms: mass conserved to
+// round-off (and with vents, what leaves is counted), a small pressure perturbation decays at the
+// linear diffusion rate D k² with D = γ p h̄²/(12 μ_t), the derived forward-Euler limit is sharp
+// (the shortest mode is stable at the limit and grows just past it), and a gas pulse spreads as
+// Barenblatt's similarity solution of the porous-medium equation it reduces to.
+#include "gas/porous_flow.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+namespace brisance::gas {
+namespace {
+
+// Seed 000's generic explosive: γ = 2.87, 4.2 GPa at 1300 kg/m³ (c from those).
+const PolytropicGas products{4.2e9 / std::pow(1300.0, 2.87), 2.87};
+constexpr double eddy_viscosity = 1.0;  // μ_t [Pa s]
+constexpr double atmosphere = 1e5;
+
+PorousGeometry uniform(const FlowGrid& grid, double fraction, double height) {
+  const auto n = static_cast<std::size_t>(grid.size());
+  return {std::vector<double>(n, fraction), std::vector<double>(n, height), std::vector<double>(n, height)};
+}
+
+TEST(PorousFlow, MassIsConservedAndWhatVentsIsCounted) {
+  const FlowGrid grid{0.0, 0.0, 0.05, 0.04, 20, 15};
+  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> fraction(0.01, 0.3), height(1e-4, 1e-3), pressure(0.0, 200e6);
+  PorousGeometry geometry = uniform(grid, 0.0, 0.0);
+  for (std::size_t c = 0; c < geometry.void_fraction.size(); ++c)
+    geometry.void_fraction[c] = c % 7 == 3 ? 0.0 : fraction(random), geometry.height_x[c] = height(random),
+    geometry.height_y[c] = height(random);
+  flow.set_geometry(geometry);
+  for (std::int64_t c = 0; c < grid.size(); ++c)
+    if (geometry.void_fraction[c] > 0.0 && c % 3 == 0) flow.set_pressure(c, pressure(random));
+  const double initial = flow.total_mass();
+  const std::int64_t steps = flow.advance(2e-3);
+  std::printf("closed: %lld sub-steps, mass %.15g -> %.15g kg/m\n", static_cast<long long>(steps), initial, flow.total_mass());
+  EXPECT_GT(steps, 1);
+  EXPECT_NEAR(flow.total_mass(), initial, 1e-13 * initial);
+  for (const double m : flow.mass()) EXPECT_GE(m, 0.0);
+  // A new geometry moves no mass: each cell's pressure follows its void.
+  const auto highest =
+      static_cast<std::size_t>(std::max_element(flow.pressure().begin(), flow.pressure().end()) - flow.pressure().begin());
+  geometry.void_fraction[highest] *= 0.5;
+  const double before = flow.pressure()[highest];
+  flow.set_geometry(geometry);
+  EXPECT_NEAR(flow.total_mass(), initial, 1e-13 * initial);
+  EXPECT_NEAR(flow.pressure()[highest], before * std::pow(2.0, products.exponent), 1e-9 * flow.pressure()[highest]);
+  // Open the right column to the atmosphere: what leaves the rock is what the vents took.
+  const double rock = flow.total_mass();
+  for (std::int32_t j = 0; j < grid.ny; ++j) flow.set_kind(grid.index(grid.nx - 1, j), CellKind::vent);
+  flow.advance(5e-3);
+  std::printf("vented: rock %.6g -> %.6g kg/m, vented %.6g kg/m\n", rock, flow.total_mass(), flow.vented_mass());
+  EXPECT_GT(flow.vented_mass(), 0.0);
+  EXPECT_NEAR(flow.total_mass() + flow.vented_mass(), rock, 1e-13 * rock);
+}
+
+/// The amplitude of mode m (cos π m (i + ½)/n, the zero-flux modes of a 1D row) in a row of pressures.
+double mode_amplitude(const std::vector<double>& p, int m) {
+  const auto n = static_cast<double>(p.size());
+  double mean = 0.0, sum = 0.0;
+  for (const double v : p) mean += v / n;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    sum += (p[i] - mean) * std::cos(std::numbers::pi * m * (static_cast<double>(i) + 0.5) / n);
+  return 2.0 * sum / n;
+}
+
+TEST(PorousFlow, SmallPerturbationDecaysAtTheDiffusionRate) {
+  constexpr int cells = 100, mode = 2;
+  constexpr double length = 1.0, height = 5e-4, base = 50e6, epsilon = 1e-4;
+  const FlowGrid grid{0.0, 0.0, length / cells, 0.1, cells, 1};
+  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+  flow.set_geometry(uniform(grid, 0.1, height));
+  for (int i = 0; i < cells; ++i)
+    flow.set_pressure(i, base * (1.0 + epsilon * std::cos(std::numbers::pi * mode * (i + 0.5) / cells)));
+  const double diffusivity = products.exponent * base * height * height / (12.0 * eddy_viscosity);  // D [m²/s]
+  const double k = std::numbers::pi * mode / length;
+  const double rate = diffusivity * k * k;  // the continuum's decay rate
+  // The grid's own rate for this mode, D (2/Δx)² sin²(kΔx/2), differs from it by (kΔx)²/12 = 0.03 %.
+  const double grid_rate = diffusivity * std::pow(2.0 / grid.dx * std::sin(0.5 * k * grid.dx), 2);
+  const double time = 1.0 / rate;  // one e-fold
+  const double start = mode_amplitude(flow.pressure(), mode);
+  const std::int64_t steps = flow.advance(time, 0.5);
+  const double decay = mode_amplitude(flow.pressure(), mode) / start;
+  std::printf("%lld sub-steps: amplitude x %.6f over one e-fold (continuum %.6f, grid %.6f)\n", static_cast<long long>(steps),
+              decay, std::exp(-1.0), std::exp(-grid_rate * time));
+  // Forward Euler's own error at half its limit is about Δt λ/2 per step for this slow mode, and
+  // the perturbation's nonlinearity is O(ε): well inside 0.5 %.
+  EXPECT_NEAR(decay, std::exp(-1.0), 0.005 * std::exp(-1.0));
+}
+
+TEST(PorousFlow, DerivedStabilityLimitIsSharp) {
+  constexpr int cells = 64;
+  const FlowGrid grid{0.0, 0.0, 0.01, 0.01, cells, 1};
+  auto growth = [&](double fraction_of_limit) {
+    PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+    flow.set_geometry(uniform(grid, 0.05, 3e-4));
+    // The shortest mode, a checkerboard of ±10⁻⁶ on 50 MPa.
+    for (int i = 0; i < cells; ++i) flow.set_pressure(i, 50e6 * (1.0 + 1e-6 * (i % 2 == 0 ? 1.0 : -1.0)));
+    const double step = fraction_of_limit * flow.stable_time_step();
+    const double start = mode_amplitude(flow.pressure(), cells - 1);
+    for (int n = 0; n < 60; ++n) flow.euler_step(step);
+    return std::abs(mode_amplitude(flow.pressure(), cells - 1) / start);
+  };
+  // Uniform row: the limit is Δx²/(2D), and this mode's factor per step is |1 − 2 (Δt/limit) sin²(π 63/128)|:
+  // 0.9988 at the limit (0.93 after 60 steps), 1.099 at 1.05 times it (283 after 60 steps).
+  const double at_limit = growth(1.0), past = growth(1.05);
+  std::printf("checkerboard after 60 steps: x %.4g at the limit, x %.4g at 1.05 times it\n", at_limit, past);
+  EXPECT_LT(at_limit, 1.0);
+  EXPECT_GT(past, 100.0);
+}
+
+/// Barenblatt's solution of u_t = (u^m)_xx in 1D (Vázquez 2007, The Porous Medium Equation,
+/// section 4.4): u = τ^(−a) [C − b ξ²]₊^(1/(m−1)), ξ = x τ^(−a), a = 1/(m+1), b = (m−1)/(2m(m+1)).
+double barenblatt(double x, double tau, double constant, double m) {
+  const double a = 1.0 / (m + 1.0), b = (m - 1.0) / (2.0 * m * (m + 1.0));
+  const double xi = x * std::pow(tau, -a);
+  return std::pow(tau, -a) * std::pow(std::max(0.0, constant - b * xi * xi), 1.0 / (m - 1.0));
+}
+
+TEST(PorousFlow, GasPulseSpreadsAsBarenblattsSolution) {
+  // Uniform α and h̄: α ρ_t = (α ρ (h̄²/12μ_t) p_x)_x with p = c ρ^γ is u_t = (u^m)_xx with u = ρ,
+  // m = γ + 1, in the time τ = κ t, κ = (h̄²/12μ_t) c γ/(γ + 1).
+  const double gamma = products.exponent, m = gamma + 1.0, height = 1e-3;
+  const double kappa = height * height / (12.0 * eddy_viscosity) * products.coefficient * gamma / (gamma + 1.0);
+  // Scale: density 1000 kg/m³ at the centre at τ0, support half-width 0.2 m at τ0.
+  const double tau0 = 1.0;
+  const double constant = 1.0;
+  auto error_on = [&](int cells, double& front_error) {
+    const double length = 2.0;
+    const FlowGrid grid{-0.5 * length, 0.0, length / cells, 0.1, cells, 1};
+    // u = s barenblatt(x / w, ...): the solution's scalings u → s u, x → w x, τ → τ w²/s^(m−1).
+    const double s = 1000.0, a = 1.0 / (m + 1.0), b = (m - 1.0) / (2.0 * m * (m + 1.0));
+    const double w = 0.2 / std::sqrt(constant / b) / std::pow(tau0, a);  // half-width 0.2 m at τ0
+    auto exact = [&](double x, double tau) { return s * barenblatt(x / w, tau * std::pow(s, m - 1.0) / (w * w), constant, m); };
+    PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+    flow.set_geometry(uniform(grid, 0.1, height));
+    const double t0 = tau0 * w * w / std::pow(s, m - 1.0) / kappa;  // the physical time of τ0 in the scaled solution
+    for (int i = 0; i < cells; ++i) {
+      const double x = grid.x0 + (i + 0.5) * grid.dx, u = exact(x, kappa * t0);
+      if (u > 0.0) flow.set_pressure(i, products.pressure(u));
+    }
+    const double t1 = 8.0 * t0;  // the support doubles: (τ1/τ0)^a = 8^(1/(m+1))
+    flow.advance(t1 - t0, 0.9);
+    double difference = 0.0, total = 0.0, numeric_front = 0.0, exact_front = 0.0;
+    for (int i = 0; i < cells; ++i) {
+      const double x = grid.x0 + (i + 0.5) * grid.dx;
+      const double u = flow.mass()[i] / (0.1 * grid.dx * grid.dy), e = exact(x, kappa * t1);
+      difference += std::abs(u - e), total += e;
+      if (u > 1e-6 * s) numeric_front = std::max(numeric_front, x);
+      if (e > 0.0) exact_front = std::max(exact_front, x);
+    }
+    front_error = std::abs(numeric_front - exact_front) / grid.dx;
+    return difference / total;
+  };
+  double coarse_front = 0.0, fine_front = 0.0;
+  const double coarse = error_on(100, coarse_front), fine = error_on(200, fine_front);
+  std::printf("Barenblatt: L1 error %.4f (100 cells, front off by %.1f cells), %.4f (200 cells, %.1f cells)\n", coarse,
+              coarse_front, fine, fine_front);
+  // First order in space (upstream faces): the error halves with the cell size; a few % at 100 cells.
+  EXPECT_LT(coarse, 0.05);
+  EXPECT_LT(fine, 0.65 * coarse);
+  EXPECT_LT(fine_front, 3.0);
+}
+
+}  // namespace
+}  // namespace brisance::gas
