@@ -3,7 +3,8 @@
 // round-off (and with vents, what leaves is counted), a small pressure perturbation decays at the
 // linear diffusion rate D k² with D = γ p h̄²/(12 μ_t), the derived forward-Euler limit is sharp
 // (the shortest mode is stable at the limit and grows just past it), and a gas pulse spreads as
-// Barenblatt's similarity solution of the porous-medium equation it reduces to.
+// Barenblatt's similarity solutions of the porous-medium equation it reduces to (1D, and 2D radial:
+// the validation catalogue's case G4).
 #include "gas/porous_flow.hpp"
 
 #include <gtest/gtest.h>
@@ -168,6 +169,57 @@ TEST(PorousFlow, GasPulseSpreadsAsBarenblattsSolution) {
   EXPECT_LT(coarse, 0.05);
   EXPECT_LT(fine, 0.65 * coarse);
   EXPECT_LT(fine_front, 3.0);
+}
+
+TEST(PorousFlow, GasPulseSpreadsAsTheRadialBarenblattPattleSolution) {
+  // Validation catalogue G4: with uniform α and h̄, seed 000's network flow is the 2D porous-medium
+  // equation ρ_t = D ∇²ρ^m, m = γ + 1 = 3.87, D = h̄² c γ/(12 μ_t (γ + 1)), whose point-source
+  // solution is u = τ^(−1/m) [C − k ξ²]₊^n, τ = D t, ξ = r τ^(−1/(2m)), n = 1/(m − 1),
+  // k = (m − 1)/(4m²), with C = (k (n + 1)/π)^(1/(n+1)) for unit mass (Barenblatt 1952, Pattle 1959).
+  const double gamma = products.exponent, m = gamma + 1.0, n = 1.0 / (m - 1.0), k = (m - 1.0) / (4.0 * m * m);
+  const double constant = std::pow(k * (n + 1.0) / std::numbers::pi, 1.0 / (n + 1.0));
+  EXPECT_NEAR(constant, 0.056102, 1e-6);  // the catalogue's C for m = 3.87
+  const double xi_front = std::sqrt(constant / k);
+  EXPECT_NEAR(xi_front, 1.082151, 1e-6);
+  auto unit = [&](double r, double tau) {
+    const double xi = r * std::pow(tau, -0.5 / m);
+    return std::pow(tau, -1.0 / m) * std::pow(std::max(0.0, constant - k * xi * xi), n);
+  };
+  const double height = 1e-3, fraction = 0.01;
+  const double diffusivity = height * height * products.coefficient * gamma / (12.0 * eddy_viscosity * (gamma + 1.0));
+  // ρ = s u(r/w, τ s^(m−1)/w²) solves the same equation: density scale s, length scale w.
+  const double s = 2000.0, w = 0.1;
+  auto exact = [&](double r, double t) { return s * unit(r / w, diffusivity * t * std::pow(s, m - 1.0) / (w * w)); };
+  auto time_of = [&](double tau) { return tau * w * w / (std::pow(s, m - 1.0) * diffusivity); };
+  const double t0 = time_of(0.1), t1 = time_of(1.0), front = w * xi_front;
+  // 100 cells across the final front radius, the catalogue's resolution. One quadrant, the
+  // source at the grid's corner: the closed sides x = 0 and y = 0 are the solution's mirror planes.
+  const double dx = front / 100.0;
+  const FlowGrid grid{0.0, 0.0, dx, dx, 130, 130};
+  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+  flow.set_geometry(uniform(grid, fraction, height));
+  auto centre = [&](std::int32_t i, std::int32_t j) { return std::hypot(grid.x0 + (i + 0.5) * dx, grid.y0 + (j + 0.5) * dx); };
+  for (std::int32_t j = 0; j < grid.ny; ++j)
+    for (std::int32_t i = 0; i < grid.nx; ++i)
+      if (const double u = exact(centre(i, j), t0); u > 0.0) flow.set_pressure(grid.index(i, j), products.pressure(u));
+  const double initial = flow.total_mass();
+  const std::int64_t steps = flow.advance(t1 - t0, 0.9);
+  double difference = 0.0, total = 0.0, moment = 0.0, mass = 0.0;
+  for (std::int32_t j = 0; j < grid.ny; ++j)
+    for (std::int32_t i = 0; i < grid.nx; ++i) {
+      const double r = centre(i, j), u = flow.mass()[grid.index(i, j)] / (fraction * dx * dx), e = exact(r, t1);
+      difference += std::abs(u - e), total += e, moment += u * r * r, mass += u;
+    }
+  const double second_moment = moment / mass, exact_moment = front * front / (n + 2.0);
+  std::printf(
+      "radial Barenblatt-Pattle, a quadrant of %d x %d cells, %lld sub-steps: mass drift %.2e, L1 %.4f, <r^2> %.6g m^2 (exact "
+      "%.6g)\n",
+      grid.nx, grid.ny, static_cast<long long>(steps), flow.total_mass() / initial - 1.0, difference / total, second_moment,
+      exact_moment);
+  // The catalogue's tolerances for a code run: mass 1e-12, <r²> 1 %, L1 below 1 % at 100 cells across r_f.
+  EXPECT_NEAR(flow.total_mass(), initial, 1e-12 * initial);
+  EXPECT_NEAR(second_moment, exact_moment, 0.01 * exact_moment);
+  EXPECT_LT(difference / total, 0.01);
 }
 
 }  // namespace
