@@ -6,14 +6,27 @@
 #include <algorithm>
 
 #include "gas/gas_model.hpp"
+#include "gas/porous_flow_gas.hpp"
 
 namespace brisance::app {
 
 nlohmann::json gas_summary(const scenario::Scenario& scenario, const fdem::Solver& solver) {
   const fdem::GasSetup& setup = *solver.setup().gas;
   const gas::GasModel& gas = *solver.gas();
+  if (setup.porous_flow) {
+    // Seed 000's flow: no front; the mass bookkeeping instead (conserved but for what vents).
+    const auto& flow = dynamic_cast<const gas::PorousFlowGas&>(gas).flow();
+    const gas::FlowGrid& grid = setup.porous_flow->grid;
+    nlohmann::json json = {{"model", "porous_flow"},    {"cells", {grid.nx, grid.ny}},       {"cell_size", grid.dx},
+                           {"mass", flow.total_mass()}, {"vented_mass", flow.vented_mass()}, {"holes", nlohmann::json::object()}};
+    for (std::size_t h = 0; h < setup.holes.size() && h < scenario.holes.size(); ++h)
+      json["holes"][scenario.holes[h].geometry.name] = {{"start_time", setup.holes[h].charge.start_time},
+                                                        {"pressure", gas.hole_pressure()[h]},
+                                                        {"volume", gas.hole_gas_volume()[h]}};
+    return json;
+  }
   const double speed = setup.parameters.front_speed;
-  nlohmann::json json = {{"front_speed", speed}, {"front_travel", 0.0}, {"holes", nlohmann::json::object()}};
+  nlohmann::json json = {{"model", "front"}, {"front_speed", speed}, {"front_travel", 0.0}, {"holes", nlohmann::json::object()}};
   for (std::size_t h = 0; h < setup.holes.size() && h < scenario.holes.size(); ++h) {
     const gas::HoleCharge& charge = setup.holes[h].charge;
     const bool emits = charge.fill_pressure > 0.0 && !charge.liner;
@@ -31,7 +44,9 @@ std::vector<std::string> gas_front_warnings(const scenario::Scenario& scenario, 
   std::vector<std::string> warnings;
   for (const scenario::HoleSpec& hole : scenario.holes) {
     const std::string& name = hole.geometry.name;
-    if (!summary["gas"]["holes"].contains(name) || !summary["holes"][name].contains("reach")) continue;
+    if (!summary["gas"].contains("front_speed") || !summary["gas"]["holes"].contains(name) ||
+        !summary["holes"][name].contains("reach"))
+      continue;
     const double travel = summary["gas"]["holes"][name]["front_travel"].get<double>();
     if (!(travel > 0.0)) continue;
     double reach = 0.0;

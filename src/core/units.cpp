@@ -25,7 +25,7 @@ struct UnitSymbol {
 constexpr double degree = std::numbers::pi / 180.0;
 
 // "\xC2\xB5" is MICRO SIGN (U+00B5), "\xCE\xBC" GREEK SMALL LETTER MU (U+03BC), "\xC2\xB0" DEGREE SIGN.
-constexpr std::array<UnitSymbol, 39> unit_symbols{{
+constexpr std::array<UnitSymbol, 41> unit_symbols{{
     {"m", Dimension::length, 1.0, true},
     {"mm", Dimension::length, 1e-3, true},
     {"cm", Dimension::length, 1e-2, true},
@@ -65,6 +65,8 @@ constexpr std::array<UnitSymbol, 39> unit_symbols{{
     {"kPa/m", Dimension::stress_gradient, 1e3, true},
     {"MPa/m", Dimension::stress_gradient, 1e6, true},
     {"GPa/m", Dimension::stress_gradient, 1e9, true},  // joint stiffnesses
+    {"Pa s", Dimension::viscosity, 1.0, true},
+    {"mPa s", Dimension::viscosity, 1e-3, false},
 }};
 
 /// Removes leading and trailing blanks.
@@ -129,6 +131,7 @@ std::string_view si_unit(Dimension dimension) {
     case Dimension::energy_per_area: return "J/m^2";
     case Dimension::frequency: return "1/s";
     case Dimension::stress_gradient: return "Pa/m";
+    case Dimension::viscosity: return "Pa s";
   }
   return "?";
 }
@@ -145,6 +148,7 @@ std::string_view dimension_name(Dimension dimension) {
     case Dimension::energy_per_area: return "energy per area";
     case Dimension::frequency: return "frequency";
     case Dimension::stress_gradient: return "stress gradient";
+    case Dimension::viscosity: return "viscosity";
   }
   return "?";
 }
@@ -161,6 +165,7 @@ std::string_view quantity_example(Dimension dimension) {
     case Dimension::energy_per_area: return "50 J/m2";
     case Dimension::frequency: return "10 kHz";
     case Dimension::stress_gradient: return "27 kPa/m";
+    case Dimension::viscosity: return "0.1 Pa s";
   }
   return "?";
 }

@@ -19,6 +19,7 @@ enum class Dimension {
   energy_per_area,  ///< [J/m^2]  J/m2, J/m^2, N/m
   frequency,        ///< [1/s]    Hz, kHz, 1/s
   stress_gradient,  ///< [Pa/m]   Pa/m, kPa/m, MPa/m, GPa/m (a stress growing with depth; a joint stiffness)
+  viscosity,        ///< [Pa s]   Pa s, mPa s
 };
 
 /// SI unit symbol of a dimension, as printed by `--list-parameters` ("Pa", "m", "rad", "-").

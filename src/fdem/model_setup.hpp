@@ -2,17 +2,17 @@
 #pragma once
 /// What the explicit solver is built from: mesh, rock, boundary conditions and pressure loads.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <optional>
 
 #include "contact/contact_forces.hpp"
 #include "core/boundary_kind.hpp"
 #include "explosive/pressure_history.hpp"
 #include "fracture/joint_set.hpp"
 #include "gas/constant_front_gas.hpp"
+#include "gas/porous_flow_gas.hpp"
 #include "material/elastic.hpp"
 #include "mesh/triangle_mesh.hpp"
 
@@ -30,14 +30,18 @@ struct PressureLoad {
 
 /// A hole whose detonation gas pressurises it and its cracks (gas/constant_front_gas.hpp).
 struct GasHole {
-  std::string boundary;    ///< the hole wall's boundary group; must also carry a PressureLoad
-  gas::HoleCharge charge;  ///< p_gm, the time the products start to flow, liner
+  std::string boundary;       ///< the hole wall's boundary group; must also carry a PressureLoad
+  gas::HoleCharge charge;     ///< p_gm, the time the products start to flow, liner
+  double fill_density = 0.0;  ///< ρ_fill = ρ_e (d_e/d_b)² of its products in the hole [kg/m³] (porous flow)
 };
 
-/// Detonation-gas pressurisation of holes and connected cracks (seed 001 eq. 7); needs joints and contact.
+/// Detonation-gas pressurisation of holes and connected cracks; needs joints and contact.
 struct GasSetup {
   std::vector<GasHole> holes;
-  gas::ConstantFrontParameters parameters;
+  gas::ConstantFrontParameters parameters;  ///< the front model (seed 001 eq. 7)
+  /// With a value, seed 000's porous flow instead of the front (gas/porous_flow_gas.hpp): its
+  /// grid, products and vent cells.
+  std::optional<gas::PorousFlowParameters> porous_flow;
 };
 
 /// A set of triangles moved rigidly at a prescribed velocity (a loading platen): their nodes are

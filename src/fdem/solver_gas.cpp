@@ -53,8 +53,16 @@ void Solver::build_gas() {
     charges.push_back(hole.charge);
   }
   gas_hole_volume_ = initial_volume;
-  gas_ = std::make_unique<gas::ConstantFrontGas>(std::move(topology), std::move(charges), setup_.gas->parameters,
-                                                 std::move(initial_volume));
+  if (setup_.gas->porous_flow) {
+    gas::PorousRockTopology rock{joints_.nodes, gas_hole_edges_};
+    std::vector<double> fill_density;
+    for (const GasHole& hole : setup_.gas->holes) fill_density.push_back(hole.fill_density);
+    gas_ = std::make_unique<gas::PorousFlowGas>(*setup_.gas->porous_flow, std::move(rock), std::move(charges),
+                                                std::move(fill_density), std::move(initial_volume));
+  } else {
+    gas_ = std::make_unique<gas::ConstantFrontGas>(std::move(topology), std::move(charges), setup_.gas->parameters,
+                                                   std::move(initial_volume));
+  }
   load_gas_pressure_.assign(setup_.loads.size(), 0.0);
   joint_volume_.assign(joints_.size(), 0.0);
 }
@@ -88,7 +96,7 @@ void Solver::update_gas() {
     const double cross = (x[n[3]] - x[n[0]]) * (y[n[2]] - y[n[1]]) - (y[n[3]] - y[n[0]]) * (x[n[2]] - x[n[1]]);
     joint_volume_[j] = std::max(0.0, -0.5 * cross);
   }
-  gas_->update({gas_hole_volume_, joint_volume_, joints_.broken, broken_joint_list_}, time_);
+  gas_->update({gas_hole_volume_, joint_volume_, joints_.broken, broken_joint_list_, nodes_.x, nodes_.y}, time_);
   for (std::size_t h = 0; h < gas_hole_load_.size(); ++h) load_gas_pressure_[gas_hole_load_[h]] = gas_->hole_pressure()[h];
   const std::span<const double> pressure = gas_->joint_pressure();
   for (const std::int32_t j : broken_joint_list_) {  // only cracks hold gas; ascending, as the forces' order

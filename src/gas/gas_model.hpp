@@ -31,6 +31,8 @@ struct GasGeometry {
   /// Optionally, the broken joints listed in ascending order (exactly those flagged in
   /// joint_broken): a model then visits them instead of scanning every joint each step.
   std::span<const std::int32_t> broken_list = {};
+  /// The current node positions [m], for models that place the voids in space (PorousFlowGas).
+  std::span<const double> node_x = {}, node_y = {};
 };
 
 /// A detonation-gas model. update() is called once per step; the pressures hold until the next call.

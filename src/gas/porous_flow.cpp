@@ -68,7 +68,52 @@ void PorousFlow::set_pressure(std::int64_t cell, double pressure) {
   pressure_[i] = pressure;
 }
 
+void PorousFlow::add_mass(std::int64_t cell, double mass) {
+  const auto i = static_cast<std::size_t>(cell);
+  if (kind_.at(i) != CellKind::rock || !(void_fraction_[i] > 0.0) || !(mass >= 0.0))
+    throw std::invalid_argument(
+        fmt::format("porous flow: cell {} cannot take {} kg/m of gas (void fraction {})", cell, mass, void_fraction_[i]));
+  mass_[i] += mass;
+  pressure_[i] = gas_.pressure(mass_[i] / (void_fraction_[i] * grid_.dx * grid_.dy));
+}
+
+void PorousFlow::restore(std::vector<double> mass, const std::vector<double>& chamber_mass, double vented) {
+  if (mass.size() != mass_.size() || chamber_mass.size() != chambers_.size())
+    throw std::invalid_argument(fmt::format("porous flow: {} masses for {} cells, {} for {} chambers", mass.size(), mass_.size(),
+                                            chamber_mass.size(), chambers_.size()));
+  mass_ = std::move(mass);
+  for (std::size_t c = 0; c < chambers_.size(); ++c) chambers_[c].mass = chamber_mass[c];
+  vented_ = vented;
+  update_pressures();
+}
+
+std::size_t PorousFlow::add_chamber() {
+  chambers_.emplace_back();
+  return chambers_.size() - 1;
+}
+
+void PorousFlow::set_chamber(std::size_t chamber, double volume, std::vector<ChamberLink> links) {
+  Chamber& c = chambers_.at(chamber);
+  if (!(volume > 0.0)) throw std::invalid_argument(fmt::format("porous flow: chamber {} with volume {} m^2", chamber, volume));
+  for (const ChamberLink& link : links)
+    if (link.cell < 0 || link.cell >= grid_.size() || !(link.length >= 0.0))
+      throw std::invalid_argument(
+          fmt::format("porous flow: chamber {} linked to cell {} over {} m", chamber, link.cell, link.length));
+  c.volume = volume;
+  c.links = std::move(links);
+  c.pressure = c.mass > 0.0 ? gas_.pressure(c.mass / c.volume) : 0.0;
+}
+
+void PorousFlow::add_chamber_mass(std::size_t chamber, double mass) {
+  Chamber& c = chambers_.at(chamber);
+  if (!(mass >= 0.0) || !(c.volume > 0.0))
+    throw std::invalid_argument(fmt::format("porous flow: {} kg/m into chamber {} of volume {} m^2", mass, chamber, c.volume));
+  c.mass += mass;
+  c.pressure = gas_.pressure(c.mass / c.volume);
+}
+
 void PorousFlow::update_pressures() {
+  for (Chamber& c : chambers_) c.pressure = c.mass > 0.0 && c.volume > 0.0 ? gas_.pressure(c.mass / c.volume) : 0.0;
   const double area = grid_.dx * grid_.dy;
   for (std::size_t i = 0; i < mass_.size(); ++i) {
     if (kind_[i] == CellKind::vent) {
@@ -80,63 +125,74 @@ void PorousFlow::update_pressures() {
   }
 }
 
-double PorousFlow::face_flux(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length,
-                             double distance) const {
+double PorousFlow::face_conductance(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length,
+                                    double distance) const {
   const bool vent_a = kind_[a] == CellKind::vent, vent_b = kind_[b] == CellKind::vent;
   if (vent_a && vent_b) return 0.0;
   // A face is open between two voids, or between a void and a vent; vents only take gas (the
   // products do not draw the atmosphere in).
   if ((!vent_a && !(void_fraction_[a] > 0.0)) || (!vent_b && !(void_fraction_[b] > 0.0))) return 0.0;
-  const double difference = pressure_[a] - pressure_[b];
-  const std::int64_t upstream = difference >= 0.0 ? a : b;
+  const std::int64_t upstream = pressure_[a] >= pressure_[b] ? a : b;
   if (kind_[upstream] == CellKind::vent || mass_[upstream] <= 0.0) return 0.0;
   const double density = mass_[upstream] / (void_fraction_[upstream] * grid_.dx * grid_.dy);
   const double height = heights[upstream];
-  // α ρ v L with v = −(h̄²/12μ_t) ∂p/∂n, all upstream (eqs. 3.9-3.10).
-  return void_fraction_[upstream] * density * height * height / (12.0 * eddy_viscosity_) * difference / distance * length;
+  // α ρ v L = K (p_a − p_b) with v = −(h̄²/12μ_t) ∂p/∂n, all upstream (eqs. 3.9-3.10).
+  return void_fraction_[upstream] * density * height * height / (12.0 * eddy_viscosity_) * length / distance;
+}
+
+double PorousFlow::link_conductance(const Chamber& chamber, const ChamberLink& link) const {
+  const auto c = static_cast<std::size_t>(link.cell);
+  if (kind_[c] != CellKind::rock || !(void_fraction_[c] > 0.0)) return 0.0;
+  const bool from_chamber = chamber.pressure >= pressure_[c];
+  const double mass = from_chamber ? chamber.mass : mass_[c];
+  if (!(mass > 0.0)) return 0.0;
+  const double density = from_chamber ? mass / chamber.volume : mass / (void_fraction_[c] * grid_.dx * grid_.dy);
+  // Into the cell's cracks over the wall length inside it, across half a cell: the cracks carry
+  // the flow whatever their direction, so their full aperture h² = h̄_x² + h̄_y² (void_raster.hpp).
+  const double height_squared = height_x_[c] * height_x_[c] + height_y_[c] * height_y_[c];
+  const double distance = 0.25 * (grid_.dx + grid_.dy);
+  return void_fraction_[c] * density * height_squared / (12.0 * eddy_viscosity_) * link.length / distance;
 }
 
 double PorousFlow::stable_time_step() const {
-  const double area = grid_.dx * grid_.dy;
-  double step = std::numeric_limits<double>::infinity();
+  // Σ_f K_f and the highest pressure among each cell and its neighbours, face by face.
+  std::vector<double>& sum = scratch_sum_;
+  std::vector<double>& high = scratch_high_;
+  sum.assign(mass_.size(), 0.0);
+  high = pressure_;
+  auto face = [&](std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length, double distance) {
+    const double k = face_conductance(a, b, heights, length, distance);
+    if (!(k > 0.0)) return;
+    sum[a] += k, sum[b] += k;
+    if (kind_[a] == CellKind::rock && kind_[b] == CellKind::rock)
+      high[a] = std::max(high[a], pressure_[b]), high[b] = std::max(high[b], pressure_[a]);
+  };
   for (std::int32_t j = 0; j < grid_.ny; ++j)
     for (std::int32_t i = 0; i < grid_.nx; ++i) {
       const std::int64_t c = grid_.index(i, j);
-      if (kind_[c] != CellKind::rock || !(void_fraction_[c] > 0.0)) continue;
-      // Neighbours and their faces: (cell, heights, length, distance).
-      struct Face {
-        std::int64_t other;
-        const std::vector<double>* heights;
-        double length, distance;
-      };
-      Face faces[4];
-      int count = 0;
-      if (i > 0) faces[count++] = {c - 1, &height_x_, grid_.dy, grid_.dx};
-      if (i + 1 < grid_.nx) faces[count++] = {c + 1, &height_x_, grid_.dy, grid_.dx};
-      if (j > 0) faces[count++] = {c - grid_.nx, &height_y_, grid_.dx, grid_.dy};
-      if (j + 1 < grid_.ny) faces[count++] = {c + grid_.nx, &height_y_, grid_.dx, grid_.dy};
-      // Linearised about the higher of its own and its neighbours' pressures: a cell that receives
-      // gas is then limited as if it already held the upstream's, so it cannot overshoot it.
-      double high = pressure_[c];
-      for (int f = 0; f < count; ++f)
-        if (kind_[faces[f].other] == CellKind::rock) high = std::max(high, pressure_[faces[f].other]);
-      if (!(high > 0.0)) continue;
-      double conductance = 0.0;  // Σ_f K_f
-      for (int f = 0; f < count; ++f) {
-        const std::int64_t o = faces[f].other;
-        if (kind_[o] == CellKind::rock && !(void_fraction_[o] > 0.0)) continue;
-        const bool from_here = kind_[o] == CellKind::vent || pressure_[c] >= pressure_[o];
-        const std::int64_t upstream = from_here ? c : o;
-        if (mass_[upstream] <= 0.0) continue;
-        const double density = mass_[upstream] / (void_fraction_[upstream] * area);
-        const double height = (*faces[f].heights)[upstream];
-        conductance +=
-            void_fraction_[upstream] * density * height * height / (12.0 * eddy_viscosity_) * faces[f].length / faces[f].distance;
-      }
-      if (!(conductance > 0.0)) continue;
-      const double held = void_fraction_[c] * area * gas_.density(high);
-      step = std::min(step, held / (gas_.exponent * high * conductance));
+      if (i + 1 < grid_.nx) face(c, c + 1, height_x_, grid_.dy, grid_.dx);
+      if (j + 1 < grid_.ny) face(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy);
     }
+  double step = std::numeric_limits<double>::infinity();
+  for (const Chamber& chamber : chambers_) {
+    double chamber_sum = 0.0, chamber_high = chamber.pressure;
+    for (const ChamberLink& link : chamber.links) {
+      const double k = link_conductance(chamber, link);
+      if (!(k > 0.0)) continue;
+      chamber_sum += k, sum[link.cell] += k;
+      chamber_high = std::max(chamber_high, pressure_[link.cell]);
+      high[link.cell] = std::max(high[link.cell], chamber.pressure);
+    }
+    if (chamber_sum > 0.0 && chamber_high > 0.0)
+      step = std::min(step, chamber.volume * gas_.density(chamber_high) / (gas_.exponent * chamber_high * chamber_sum));
+  }
+  // Linearised about the higher of its own and its neighbours' pressures: a cell that receives gas
+  // is then limited as if it already held the upstream's, so it cannot overshoot it.
+  const double area = grid_.dx * grid_.dy;
+  for (std::size_t c = 0; c < mass_.size(); ++c) {
+    if (kind_[c] != CellKind::rock || !(sum[c] > 0.0) || !(high[c] > 0.0)) continue;
+    step = std::min(step, void_fraction_[c] * area * gas_.density(high[c]) / (gas_.exponent * high[c] * sum[c]));
+  }
   return step;
 }
 
@@ -147,19 +203,29 @@ void PorousFlow::euler_step(double time_step) {
     for (std::int32_t i = 0; i < grid_.nx; ++i) {
       const std::int64_t c = grid_.index(i, j);
       if (i + 1 < grid_.nx) {
-        const double flux = time_step * face_flux(c, c + 1, height_x_, grid_.dy, grid_.dx);
+        const double flux =
+            time_step * face_conductance(c, c + 1, height_x_, grid_.dy, grid_.dx) * (pressure_[c] - pressure_[c + 1]);
         change_[c] -= flux, change_[c + 1] += flux;
       }
       if (j + 1 < grid_.ny) {
-        const double flux = time_step * face_flux(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy);
+        const double flux = time_step * face_conductance(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy) *
+                            (pressure_[c] - pressure_[c + grid_.nx]);
         change_[c] -= flux, change_[c + grid_.nx] += flux;
       }
     }
+  for (Chamber& chamber : chambers_) {
+    double out = 0.0;
+    for (const ChamberLink& link : chamber.links) {
+      const double flux = time_step * link_conductance(chamber, link) * (chamber.pressure - pressure_[link.cell]);
+      out += flux, change_[link.cell] += flux;
+    }
+    chamber.mass -= out;
+  }
   for (std::size_t c = 0; c < mass_.size(); ++c) {
     if (kind_[c] == CellKind::vent) {
       vented_ += change_[c];
     } else {
-      mass_[c] += change_[c];  // never clamped: a stable step keeps it ≥ 0, and clamping would create mass
+      mass_[c] += change_[c];  // never clamped: a stable step keeps it >= 0, and clamping would create mass
     }
   }
   update_pressures();
@@ -185,6 +251,7 @@ std::int64_t PorousFlow::advance(double time_step, double safety) {
 
 double PorousFlow::total_mass() const {
   double total = 0.0;
+  for (const Chamber& c : chambers_) total += c.mass;
   for (std::size_t c = 0; c < mass_.size(); ++c)
     if (kind_[c] == CellKind::rock) total += mass_[c];
   return total;

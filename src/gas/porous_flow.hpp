@@ -50,6 +50,12 @@ struct PorousGeometry {
   std::vector<double> void_fraction, height_x, height_y;
 };
 
+/// A chamber's link to a grid cell: the length of its wall inside the cell [m].
+struct ChamberLink {
+  std::int64_t cell;
+  double length;
+};
+
 /// The seed 000 gas flow; see the file comment.
 class PorousFlow {
 public:
@@ -67,6 +73,23 @@ public:
   void set_geometry(const PorousGeometry& geometry);
   /// Puts gas of pressure p into a rock cell (e.g. a charged hole at its fill pressure) [Pa].
   void set_pressure(std::int64_t cell, double pressure);
+  /// Adds gas mass to a rock cell with a void [kg/m] (a hole releasing its products).
+  void add_mass(std::int64_t cell, double mass);
+  /// Restores the cells' and chambers' masses and the vented mass of a saved state (checkpoints).
+  void restore(std::vector<double> mass, const std::vector<double>& chamber_mass, double vented);
+
+  /// Chambers: lumped voids with one well-mixed pressure, p = c (M/V)^γ (a blasthole, whose open
+  /// space the lubrication law of the cracks does not describe). A chamber exchanges gas with the
+  /// cells its wall crosses through their cracks: K = α ρ_u h² L/(12 μ_t d), h² = h̄_x² + h̄_y² the
+  /// cell's full crack aperture, L the wall length inside the cell and d a quarter of dx + dy (from
+  /// the wall to the cell's centre, on average); ρ_u upstream. Adds a chamber without gas.
+  std::size_t add_chamber();
+  /// The chamber's current volume [m²] and links; its mass stays, its pressure follows the volume.
+  void set_chamber(std::size_t chamber, double volume, std::vector<ChamberLink> links);
+  /// Adds gas mass to a chamber [kg/m] (the charge's products at t_h).
+  void add_chamber_mass(std::size_t chamber, double mass);
+  double chamber_pressure(std::size_t chamber) const { return chambers_.at(chamber).pressure; }
+  double chamber_mass(std::size_t chamber) const { return chambers_.at(chamber).mass; }
 
   /// The largest stable forward-Euler step [s] for the current state (infinite when nothing
   /// flows). Linearised about the state, the update of a cell's pressure is
@@ -87,15 +110,22 @@ public:
   const std::vector<double>& pressure() const { return pressure_; }
   /// Gas mass per unit thickness in each cell, α ρ A [kg/m] (vent cells hold none).
   const std::vector<double>& mass() const { return mass_; }
-  /// Σ mass over the rock cells [kg/m].
+  /// Σ mass over the rock cells and chambers [kg/m].
   double total_mass() const;
   /// Mass that has flowed into vent cells so far [kg/m].
   double vented_mass() const { return vented_; }
 
 private:
-  /// Flux of mass from cell a to its neighbour b across a face of length `length` at centre
-  /// distance `distance`, with heights `heights` per cell [kg/(m s)] (negative: from b to a).
-  double face_flux(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length, double distance) const;
+  struct Chamber {
+    double volume = 0.0, mass = 0.0, pressure = 0.0;
+    std::vector<ChamberLink> links;
+  };
+  /// K of the face between cell a and its neighbour b (length `length`, centre distance
+  /// `distance`, heights `heights` per cell): the mass flux from a to b is K (p_a − p_b) [kg/(m Pa s)].
+  double face_conductance(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length,
+                          double distance) const;
+  /// K of a chamber's link: the flux from the chamber into the cell is K (p_chamber − p_cell).
+  double link_conductance(const Chamber& chamber, const ChamberLink& link) const;
   void update_pressures();
 
   FlowGrid grid_;
@@ -106,6 +136,8 @@ private:
   std::vector<CellKind> kind_;
   std::vector<double> void_fraction_, height_x_, height_y_;
   std::vector<double> mass_, pressure_, change_;
+  std::vector<Chamber> chambers_;
+  mutable std::vector<double> scratch_sum_, scratch_high_;  ///< of stable_time_step
   double vented_ = 0.0;
 };
 

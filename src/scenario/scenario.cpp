@@ -11,6 +11,7 @@
 #include "mesh/mesh_jitter.hpp"
 #include "mesh/radial_pattern.hpp"
 #include "scenario/fdem_joints.hpp"
+#include "scenario/porous_flow_setup.hpp"
 #include "scenario/scenario_joints.hpp"
 
 namespace brisance::scenario {
@@ -252,7 +253,19 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
 
   if (document.has_section("gas") && document.section("gas").boolean("enabled")) {
     const Section g = document.section("gas");
-    scenario.gas = GasSpec{positive(g, "front_speed")};
+    GasSpec gas;
+    gas.front_speed = positive(g, "front_speed");
+    gas.porous_flow = g.string("model") == "porous_flow";
+    if (gas.porous_flow) {
+      if (!g.has("eddy_viscosity"))
+        g.fail("model",
+               "[gas] model = \"porous_flow\" needs 'eddy_viscosity' (the turbulent mu_t of seed 000 eqs. 3.6-3.7, "
+               "e.g. \"0.1 Pa s\"; the seed gives no value)");
+      gas.eddy_viscosity = positive(g, "eddy_viscosity");
+      if (g.has("cell_size")) gas.cell_size = positive(g, "cell_size");
+      gas.atmospheric_pressure = positive(g, "atmospheric_pressure");
+    }
+    scenario.gas = gas;
     scenario.locations["gas"] = g.where("enabled");
   }
 
@@ -476,7 +489,7 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
     }
   }
   std::optional<double> gas_gamma;
-  if (scenario.gas) setup.gas = fdem::GasSetup{{}, {scenario.gas->front_speed, 3.0}};
+  if (scenario.gas) setup.gas = fdem::GasSetup{{}, {scenario.gas->front_speed, 3.0}, std::nullopt};
   for (const HoleSpec& hole : scenario.holes) {
     const auto charge = hole.charge.empty() ? std::nullopt : resolve_charge(scenario, hole);
     if (hole.charge.empty() && !scenario.gas) continue;
@@ -499,11 +512,30 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
         gas_charge.fill_pressure = charge->borehole_pressure();
         gas_charge.start_time = hole.delay + explosive::time_to_fall_below(load.history, gas_charge.fill_pressure);
       }
-      setup.gas->holes.push_back({load.boundary, gas_charge});
+      // The products' density in the hole: the charge's mass over the hole's area.
+      const double fill_density =
+          charge ? charge->density * std::pow(charge->charge_diameter / charge->borehole_diameter, 2.0) : 0.0;
+      setup.gas->holes.push_back({load.boundary, gas_charge, fill_density});
     }
     setup.loads.push_back(std::move(load));
   }
   if (setup.gas && gas_gamma) setup.gas->parameters.adiabatic_exponent = *gas_gamma;
+  if (setup.gas && scenario.gas->porous_flow) {
+    // One adiabat p = c ρ^γ for the products of every charge, through each hole's fill state (p_gm, ρ_fill).
+    std::optional<gas::PolytropicGas> products;
+    for (const fdem::GasHole& hole : setup.gas->holes) {
+      if (!(hole.fill_density > 0.0)) continue;
+      const gas::PolytropicGas own{hole.charge.fill_pressure / std::pow(hole.fill_density, *gas_gamma), *gas_gamma};
+      if (products && std::abs(own.coefficient / products->coefficient - 1.0) > 1e-9)
+        throw InputError(fmt::format("{}: [gas] model = \"porous_flow\" needs one adiabat for all charges (one explosive)",
+                                     scenario.locations.at("gas")));
+      products = own;
+    }
+    if (!products)
+      throw InputError(fmt::format("{}: [gas] model = \"porous_flow\" needs a hole with a Chapman-Jouguet charge",
+                                   scenario.locations.at("gas")));
+    setup.gas->porous_flow = porous_flow_parameters(scenario, mesh, *products);
+  }
   if (setup.gas && (!setup.fracture || !setup.contact))
     throw InputError(fmt::format("{}: [gas] needs [fracture] (with its contact keys): the gas flows through broken joints",
                                  scenario.locations.at("gas")));

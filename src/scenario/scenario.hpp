@@ -47,7 +47,11 @@ struct HoleSpec {
 
 /// The [gas] table: detonation-gas pressurisation of the holes and their cracks.
 struct GasSpec {
-  double front_speed = 200.0;  ///< [m/s]
+  double front_speed = 200.0;              ///< [m/s]
+  bool porous_flow = false;                ///< `model = "porous_flow"` (seed 000) instead of the front
+  std::optional<double> cell_size;         ///< [m]; default 4 mesh.size_at_holes
+  double eddy_viscosity = 0.0;             ///< μ_t [Pa s], with porous_flow
+  double atmospheric_pressure = 101325.0;  ///< [Pa]
 };
 
 /// A normal pressure on a side of the domain.

@@ -115,9 +115,21 @@ ParameterSchema make_schema() {
              "detonation gas (seed 001 eq. 7): after the pulse, each Chapman-Jouguet hole's products, p = p_gm (V0/V)^gamma, "
              "fill the hole and flow into its broken joints; without a [gas] table there is no gas",
              {}});
+  text("gas.model", "front",
+       "front: seed 001's gas, a front at front_speed filling the connected cracks with one adiabatic pressure per "
+       "network (eq. 7); porous_flow: seed 000's flow of the products through the rock's voids on a finite-volume grid "
+       "(eqs. 3.1-3.10: lubrication flow with an eddy viscosity, upstream faces, vents at free sides)",
+       {"front", "porous_flow"});
   number("gas.front_speed", D::velocity, "200 m/s",
          "speed of the gas front along the cracks (seed 001: 200 m/s, "
-         "measured 196-279 m/s)");
+         "measured 196-279 m/s); model = front");
+  number("gas.cell_size", D::length, std::nullopt,
+         "model = porous_flow: size of the flow grid's square cells, which covers the mesh and one ring of vent cells "
+         "beyond each free side (default: 4 mesh.size_at_holes)");
+  number("gas.eddy_viscosity", D::viscosity, std::nullopt,
+         "model = porous_flow, required: the turbulent eddy viscosity mu_t of v = -(h^2/12 mu_t) grad p (seed 000 eqs. "
+         "3.6-3.7; the seed gives no value; the validation catalogue's worked case assumes 0.1 Pa s)");
+  number("gas.atmospheric_pressure", D::pressure, "101.325 kPa", "model = porous_flow: the pressure vent cells hold");
 
   s.declare({"fracture.enabled",
              K::boolean,

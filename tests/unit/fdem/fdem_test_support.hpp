@@ -29,7 +29,8 @@ inline ModelSetup blast_disc() {
   setup.fracture = fracture;
   setup.damping_ratio = 1.0;
   setup.contact = contact::ContactParameters{78.2e9, 40.0 * M_PI / 180.0, 0.0};
-  setup.gas = GasSetup{{GasHole{"hole", gas::HoleCharge{180.2e6, 5e-6, false}}}, gas::ConstantFrontParameters{}};
+  setup.gas =
+      GasSetup{{GasHole{"hole", gas::HoleCharge{180.2e6, 5e-6, false}, 0.0}}, gas::ConstantFrontParameters{}, std::nullopt};
   return setup;
 }
 

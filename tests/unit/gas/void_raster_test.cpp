@@ -1,57 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The rock's voids on the porous-flow grid (gas/void_raster.hpp): hole polygons are covered
-// exactly (convex and concave), every crack's area lands in the cells it crosses and nowhere
-// else, and the mean crack heights give each cell the cubic-law conductance of its cracks.
+// The rock's cracks on the porous-flow grid (gas/void_raster.hpp): every crack's area lands in the
+// cells it crosses and nowhere else, and the mean crack heights give each cell the cubic-law
+// conductance of its cracks.
 #include "gas/void_raster.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-#include <numeric>
 
 namespace brisance::gas {
 namespace {
-
-double polygon_area(const std::vector<std::array<double, 2>>& p) {
-  double twice = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k) twice += p[k][0] * p[(k + 1) % p.size()][1] - p[(k + 1) % p.size()][0] * p[k][1];
-  return 0.5 * std::abs(twice);
-}
-
-TEST(VoidRaster, ClippingCoversPolygonsExactly) {
-  // A concave L: the unit square less its upper-right quarter, clockwise.
-  const std::vector<std::array<double, 2>> l_shape{{0, 0}, {0, 1}, {0.5, 1}, {0.5, 0.5}, {1, 0.5}, {1, 0}};
-  EXPECT_NEAR(clipped_area(l_shape, 0.25, 0.25, 0.75, 0.75), 0.25 - 0.0625, 1e-15);
-  EXPECT_NEAR(clipped_area(l_shape, 0.6, 0.6, 2.0, 2.0), 0.0, 1e-15);
-  EXPECT_NEAR(clipped_area(l_shape, -1, -1, 2, 2), 0.75, 1e-15);
-  // A 100 mm hole off the grid's nodes: its cells' areas add up to the polygon's.
-  std::vector<std::array<double, 2>> hole;
-  for (int k = 0; k < 96; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / 96;
-    hole.push_back({0.013 + 0.05 * std::cos(a), -0.007 + 0.05 * std::sin(a)});
-  }
-  const FlowGrid grid{-0.2, -0.2, 0.02, 0.025, 20, 16};
-  const PorousGeometry g = rasterise_voids(grid, {{}, {hole}});
-  double covered = 0.0;
-  for (std::size_t c = 0; c < g.void_fraction.size(); ++c) {
-    covered += g.void_fraction[c] * grid.dx * grid.dy;
-    if (g.void_fraction[c] > 0.0) {
-      // Open space: the cell's own size as height.
-      EXPECT_DOUBLE_EQ(g.height_x[c], grid.dx);
-      EXPECT_DOUBLE_EQ(g.height_y[c], grid.dy);
-    }
-  }
-  EXPECT_NEAR(covered, polygon_area(hole), 1e-14);
-  // The cell (10, 8) around (0.01, 0.0125) lies inside the hole: α = 1.
-  EXPECT_DOUBLE_EQ(g.void_fraction[grid.index(10, 8)], 1.0);
-}
 
 TEST(VoidRaster, CrackAreaGoesToTheCellsItCrosses) {
   const FlowGrid grid{0.0, 0.0, 0.1, 0.1, 10, 10};
   // From (0.05, 0.12) to (0.93, 0.71): 30 mm² of opening (an aperture of about 0.03 mm).
   const CrackVoid crack{0.05, 0.12, 0.93, 0.71, 3e-5};
-  const PorousGeometry g = rasterise_voids(grid, {{crack}, {}});
+  const PorousGeometry g = rasterise_cracks(grid, {crack});
   double total = 0.0;
   int cells = 0;
   const double length = std::hypot(crack.bx - crack.ax, crack.by - crack.ay), aperture = crack.area / length;
@@ -80,7 +45,7 @@ TEST(VoidRaster, HeightsGiveTheCubicLawOfACellsCracks) {
   const double h1 = 1e-4, h2 = 3e-4, l1 = 0.8, l2 = 0.6, angle = std::numbers::pi / 3;
   const CrackVoid along_x{0.1, 0.5, 0.1 + l1, 0.5, h1 * l1};
   const CrackVoid inclined{0.3, 0.2, 0.3 + l2 * std::cos(angle), 0.2 + l2 * std::sin(angle), h2 * l2};
-  const PorousGeometry g = rasterise_voids(grid, {{along_x, inclined}, {}});
+  const PorousGeometry g = rasterise_cracks(grid, {along_x, inclined});
   const double cubic_x = h1 * h1 * h1 * l1 + h2 * h2 * h2 * l2 * std::pow(std::cos(angle), 2);
   const double cubic_y = h2 * h2 * h2 * l2 * std::pow(std::sin(angle), 2);
   EXPECT_NEAR(g.void_fraction[0], h1 * l1 + h2 * l2, 1e-18);

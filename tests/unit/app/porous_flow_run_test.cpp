@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `[gas] model = "porous_flow"` coupled to the FDEM rock (gas/porous_flow_gas.hpp): a charged hole
+// releases exactly its charge's mass at t_h, which the flow then only moves (into the cracks, out
+// through the vents of a free side) but never makes or loses; its pressure loads the hole wall and
+// the wetted crack faces; a lined hole releases nothing; the energy balance holds with the gas's
+// work; a resumed run gives the same bits; and the scenario keys are checked.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/checkpoint_archive.hpp"
+#include "core/error.hpp"
+#include "gas/porous_flow_gas.hpp"
+#include "scenario/scenario.hpp"
+
+namespace brisance::app {
+namespace {
+
+std::string blast(const std::string& gas, bool liner = false) {
+  return std::string(R"(
+[domain]
+width = "1.2 m"
+height = "1.2 m"
+[[hole]]
+name = "blasthole"
+diameter = "100 mm"
+charge = "seed001"
+)") + (liner ? "liner = true\n" : "") +
+         R"(
+[explosive.seed001]
+base = "seed001"
+charge_diameter = "70 mm"
+peak_factor = 6
+[mesh]
+size_at_holes = "25 mm"
+size_max = "60 mm"
+[rock]
+density = "2825 kg/m3"
+youngs_modulus = "18 GPa"
+poisson_ratio = 0.17
+damping = 1.0
+[fracture]
+tensile_strength = "6 MPa"
+cohesion = "19 MPa"
+friction_angle = 40
+fracture_energy_mode_i = "200 J/m2"
+fracture_energy_mode_ii = "600 J/m2"
+joint_normal_penalty = "540 GPa"
+joint_shear_penalty = "540 GPa"
+contact_penalty = "78.2 GPa"
+sliding_friction_angle = 40
+[boundary]
+left = "non_reflecting"
+right = "non_reflecting"
+top = "free"
+bottom = "non_reflecting"
+[run]
+end_time = "0.6 ms"
+[gas]
+)" + gas;
+}
+
+const std::string porous = "model = \"porous_flow\"\neddy_viscosity = \"0.1 Pa s\"\ncell_size = \"50 mm\"\n";
+
+struct Blast {
+  scenario::Scenario scenario;
+  fdem::Solver solver;
+  explicit Blast(const std::string& toml)
+      : scenario(scenario::parse_scenario(toml, "porous.toml")),
+        solver(scenario::build_model(scenario, scenario::build_mesh(scenario))) {
+    solver.set_time_step(scenario.run.time_step_safety * solver.stable_time_step().critical);
+  }
+  const gas::PorousFlowGas& gas() const { return dynamic_cast<const gas::PorousFlowGas&>(*solver.gas()); }
+};
+
+TEST(PorousFlowRun, ReleasedMassIsMovedNeverMadeOrLost) {
+  Blast b(blast(porous));
+  const fdem::GasSetup& setup = *b.solver.setup().gas;
+  ASSERT_TRUE(setup.porous_flow.has_value());
+  // The grid: 1.2 m in 50 mm cells, one ring of vents above the free top.
+  EXPECT_EQ(setup.porous_flow->grid.nx, 24);
+  EXPECT_EQ(setup.porous_flow->grid.ny, 25);
+  const double start = setup.holes[0].charge.start_time;
+  // ρ_fill = 1000 kg/m³ (70/100)², V₀ the meshed hole's area.
+  const double fill = 1000.0 * 0.49;
+  EXPECT_NEAR(setup.holes[0].fill_density, fill, 1e-9);
+  const double initial_volume = b.solver.gas_hole_volume()[0];  // V₀: the meshed hole's area
+  double released = 0.0, largest_joint_pressure = 0.0, balance = 0.0, work = 0.0;
+  std::int32_t most_wetted = 0;
+  while (b.solver.time() < b.scenario.run.end_time) {
+    b.solver.request_energy();
+    b.solver.step();
+    const auto& flow = b.gas().flow();
+    if (b.solver.time() < start) {
+      EXPECT_EQ(flow.total_mass(), 0.0);
+      continue;
+    }
+    if (released == 0.0) released = flow.total_mass() + flow.vented_mass();
+    ASSERT_NEAR(flow.total_mass() + flow.vented_mass(), released, 1e-12 * released) << "t = " << b.solver.time();
+    for (const double p : b.solver.gas()->joint_pressure()) largest_joint_pressure = std::max(largest_joint_pressure, p);
+    most_wetted = std::max(most_wetted, b.solver.gas()->hole_wetted_joints()[0]);
+    balance = b.solver.energies().balance_error(), work = b.solver.energies().external_work;
+  }
+  const auto& flow = b.gas().flow();
+  const double hole_area = b.solver.gas_hole_volume()[0];
+  std::printf(
+      "released %.6g kg/m (rho_fill V0 with V0 %.5g m2), in the rock %.6g, vented %.3g; hole %.3g MPa, "
+      "%d cracks wetted, largest crack pressure %.3g MPa; balance error %.3g of %.4g J/m\n",
+      released, released / fill, flow.total_mass(), flow.vented_mass(), b.solver.gas()->hole_pressure()[0] * 1e-6, most_wetted,
+      largest_joint_pressure * 1e-6, balance, work);
+  // The charge's mass: ρ_fill V₀, with V₀ the meshed hole (a polygon 2.5 % inside the circle).
+  EXPECT_NEAR(released, fill * initial_volume, 1e-12 * released);
+  EXPECT_NEAR(initial_volume, 0.25 * std::numbers::pi * 0.01, 0.03 * 0.25 * std::numbers::pi * 0.01);
+  EXPECT_GT(hole_area, 0.0);
+  EXPECT_GT(most_wetted, 0) << "the gas enters the cracks";
+  EXPECT_GT(largest_joint_pressure, 1e6);
+  EXPECT_GT(b.solver.gas()->hole_pressure()[0], 0.0);
+  // The gas's work on the rock counts as external work: the balance closes as well as without gas.
+  EXPECT_LT(std::abs(balance), 0.01 * work);
+}
+
+TEST(PorousFlowRun, LinedHoleReleasesNothing) {
+  Blast b(blast(porous, true));
+  while (b.solver.time() < b.scenario.run.end_time) b.solver.step();
+  EXPECT_EQ(b.gas().flow().total_mass(), 0.0);
+  EXPECT_EQ(b.solver.gas()->hole_pressure()[0], 0.0);
+}
+
+TEST(PorousFlowRun, ResumedRunGivesTheSameBits) {
+  Blast first(blast(porous)), second(blast(porous));
+  while (first.solver.time() < 0.3e-3) first.solver.step();
+  std::ostringstream out;
+  core::CheckpointWriter writer(out, "porous.ckpt");
+  first.solver.save_state(writer);
+  writer.finish();
+  std::istringstream in(out.str());
+  core::CheckpointReader reader(in, "porous.ckpt");
+  second.solver.load_state(reader);
+  reader.finish();
+  for (int n = 0; n < 300; ++n) first.solver.step(), second.solver.step();
+  EXPECT_EQ(first.solver.nodes().x, second.solver.nodes().x);
+  EXPECT_EQ(first.solver.nodes().y, second.solver.nodes().y);
+  EXPECT_EQ(first.gas().flow().mass(), second.gas().flow().mass());
+  EXPECT_EQ(first.solver.gas()->hole_pressure()[0], second.solver.gas()->hole_pressure()[0]);
+}
+
+TEST(PorousFlowRun, KeysAreChecked) {
+  // No eddy viscosity: the seed gives none, so it must be given.
+  EXPECT_THROW(scenario::parse_scenario(blast("model = \"porous_flow\"\n"), "porous.toml"), InputError);
+  EXPECT_THROW(scenario::parse_scenario(blast(porous + "atmospheric_pressure = \"-1 kPa\"\n"), "porous.toml"), InputError);
+  EXPECT_THROW(scenario::parse_scenario(blast("model = \"darcy\"\n"), "porous.toml"), InputError);
+  const scenario::Scenario s = scenario::parse_scenario(blast(porous), "porous.toml");
+  EXPECT_TRUE(s.gas->porous_flow);
+  EXPECT_DOUBLE_EQ(s.gas->eddy_viscosity, 0.1);
+  EXPECT_DOUBLE_EQ(s.gas->atmospheric_pressure, 101325.0);
+  // The front model stays the default.
+  EXPECT_FALSE(scenario::parse_scenario(blast("front_speed = \"200 m/s\"\n"), "porous.toml").gas->porous_flow);
+}
+
+}  // namespace
+}  // namespace brisance::app
