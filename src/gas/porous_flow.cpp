@@ -30,6 +30,7 @@ PorousFlow::PorousFlow(FlowGrid grid, PolytropicGas gas, double eddy_viscosity, 
   mass_.assign(count, 0.0);
   pressure_.assign(count, 0.0);
   change_.assign(count, 0.0);
+  owner_.assign(count, -1);
 }
 
 void PorousFlow::set_kind(std::int64_t cell, CellKind kind) {
@@ -77,11 +78,16 @@ void PorousFlow::add_mass(std::int64_t cell, double mass) {
   pressure_[i] = gas_.pressure(mass_[i] / (void_fraction_[i] * grid_.dx * grid_.dy));
 }
 
-void PorousFlow::restore(std::vector<double> mass, const std::vector<double>& chamber_mass, double vented) {
-  if (mass.size() != mass_.size() || chamber_mass.size() != chambers_.size())
-    throw std::invalid_argument(fmt::format("porous flow: {} masses for {} cells, {} for {} chambers", mass.size(), mass_.size(),
-                                            chamber_mass.size(), chambers_.size()));
+void PorousFlow::restore(std::vector<double> mass, const std::vector<double>& chamber_mass, std::vector<std::int32_t> owner,
+                         double vented) {
+  if (mass.size() != mass_.size() || chamber_mass.size() != chambers_.size() || owner.size() != mass_.size())
+    throw std::invalid_argument(fmt::format("porous flow: {} masses and {} owners for {} cells, {} for {} chambers", mass.size(),
+                                            owner.size(), mass_.size(), chamber_mass.size(), chambers_.size()));
+  for (const std::int32_t o : owner)
+    if (o < -1 || o >= static_cast<std::int32_t>(chambers_.size()))
+      throw std::invalid_argument(fmt::format("porous flow: a cell owned by chamber {} of {}", o, chambers_.size()));
   mass_ = std::move(mass);
+  owner_ = std::move(owner);
   for (std::size_t c = 0; c < chambers_.size(); ++c) chambers_[c].mass = chamber_mass[c];
   vented_ = vented;
   update_pressures();
@@ -92,32 +98,54 @@ std::size_t PorousFlow::add_chamber() {
   return chambers_.size() - 1;
 }
 
-void PorousFlow::set_chamber(std::size_t chamber, double volume, std::vector<ChamberLink> links) {
+void PorousFlow::set_chamber(std::size_t chamber, double hole_volume, const std::vector<std::int64_t>& cells) {
   Chamber& c = chambers_.at(chamber);
-  if (!(volume > 0.0)) throw std::invalid_argument(fmt::format("porous flow: chamber {} with volume {} m^2", chamber, volume));
-  for (const ChamberLink& link : links)
-    if (link.cell < 0 || link.cell >= grid_.size() || !(link.length >= 0.0))
-      throw std::invalid_argument(
-          fmt::format("porous flow: chamber {} linked to cell {} over {} m", chamber, link.cell, link.length));
-  c.volume = volume;
-  c.links = std::move(links);
-  c.pressure = c.mass > 0.0 ? gas_.pressure(c.mass / c.volume) : 0.0;
+  if (!(hole_volume > 0.0))
+    throw std::invalid_argument(fmt::format("porous flow: chamber {} with a hole of {} m^2", chamber, hole_volume));
+  const auto self = static_cast<std::int32_t>(chamber);
+  const double area = grid_.dx * grid_.dy;
+  std::vector<std::uint8_t> keep(mass_.size(), 0);
+  for (const std::int64_t cell : cells) {
+    if (cell < 0 || cell >= grid_.size())
+      throw std::invalid_argument(fmt::format("porous flow: chamber {} owns cell {} of {}", chamber, cell, grid_.size()));
+    // A vent cell stays open to the atmosphere; a cell another chamber holds stays with it.
+    if (kind_[cell] == CellKind::rock && (owner_[cell] == -1 || owner_[cell] == self)) keep[cell] = 1;
+  }
+  // Cells the wall has left take their share of the chamber's gas; cells it now crosses bring theirs.
+  const double density = c.volume > 0.0 ? c.mass / c.volume : 0.0;
+  for (std::size_t i = 0; i < mass_.size(); ++i) {
+    if (owner_[i] == self && !keep[i]) {
+      const double share = std::min(c.mass, density * void_fraction_[i] * area);
+      mass_[i] += share, c.mass -= share, owner_[i] = -1;
+    } else if (keep[i] && owner_[i] != self) {
+      c.mass += mass_[i], mass_[i] = 0.0, owner_[i] = self;
+    }
+  }
+  c.hole_volume = hole_volume;
+  update_pressures();
 }
 
 void PorousFlow::add_chamber_mass(std::size_t chamber, double mass) {
   Chamber& c = chambers_.at(chamber);
-  if (!(mass >= 0.0) || !(c.volume > 0.0))
-    throw std::invalid_argument(fmt::format("porous flow: {} kg/m into chamber {} of volume {} m^2", mass, chamber, c.volume));
+  if (!(mass >= 0.0) || !(c.hole_volume > 0.0))
+    throw std::invalid_argument(
+        fmt::format("porous flow: {} kg/m into chamber {} with a hole of {} m^2", mass, chamber, c.hole_volume));
   c.mass += mass;
-  c.pressure = gas_.pressure(c.mass / c.volume);
+  update_pressures();
 }
 
 void PorousFlow::update_pressures() {
-  for (Chamber& c : chambers_) c.pressure = c.mass > 0.0 && c.volume > 0.0 ? gas_.pressure(c.mass / c.volume) : 0.0;
+  // A chamber fills its hole and the crack voids of the cells its wall crosses.
   const double area = grid_.dx * grid_.dy;
+  for (Chamber& c : chambers_) c.volume = c.hole_volume;
+  for (std::size_t i = 0; i < mass_.size(); ++i)
+    if (owner_[i] >= 0) chambers_[static_cast<std::size_t>(owner_[i])].volume += void_fraction_[i] * area;
+  for (Chamber& c : chambers_) c.pressure = c.mass > 0.0 && c.volume > 0.0 ? gas_.pressure(c.mass / c.volume) : 0.0;
   for (std::size_t i = 0; i < mass_.size(); ++i) {
     if (kind_[i] == CellKind::vent) {
       pressure_[i] = atmospheric_pressure_;
+    } else if (owner_[i] >= 0) {
+      pressure_[i] = chambers_[static_cast<std::size_t>(owner_[i])].pressure;
     } else {
       const double volume = void_fraction_[i] * area;
       pressure_[i] = mass_[i] > 0.0 && volume > 0.0 ? gas_.pressure(mass_[i] / volume) : 0.0;
@@ -125,47 +153,50 @@ void PorousFlow::update_pressures() {
   }
 }
 
+double PorousFlow::node_density(std::int64_t cell) const {
+  if (owner_[cell] >= 0) {
+    const Chamber& c = chambers_[static_cast<std::size_t>(owner_[cell])];
+    return c.volume > 0.0 ? c.mass / c.volume : 0.0;
+  }
+  return mass_[cell] > 0.0 ? mass_[cell] / (void_fraction_[cell] * grid_.dx * grid_.dy) : 0.0;
+}
+
 double PorousFlow::face_conductance(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length,
                                     double distance) const {
   const bool vent_a = kind_[a] == CellKind::vent, vent_b = kind_[b] == CellKind::vent;
   if (vent_a && vent_b) return 0.0;
+  if (owner_[a] >= 0 && owner_[a] == owner_[b]) return 0.0;  // inside one chamber: one pressure
   // A face is open between two voids, or between a void and a vent; vents only take gas (the
   // products do not draw the atmosphere in).
   if ((!vent_a && !(void_fraction_[a] > 0.0)) || (!vent_b && !(void_fraction_[b] > 0.0))) return 0.0;
   const std::int64_t upstream = pressure_[a] >= pressure_[b] ? a : b;
-  if (kind_[upstream] == CellKind::vent || mass_[upstream] <= 0.0) return 0.0;
-  const double density = mass_[upstream] / (void_fraction_[upstream] * grid_.dx * grid_.dy);
+  if (kind_[upstream] == CellKind::vent) return 0.0;
+  const double density = node_density(upstream);
   const double height = heights[upstream];
-  // α ρ v L = K (p_a − p_b) with v = −(h̄²/12μ_t) ∂p/∂n, all upstream (eqs. 3.9-3.10).
+  // α ρ v L = K (p_a − p_b) with v = −(h̄²/12μ_t) ∂p/∂n, all upstream (eqs. 3.9-3.10); a
+  // chamber's cell lends its cracks' α and h̄ and the chamber's density.
   return void_fraction_[upstream] * density * height * height / (12.0 * eddy_viscosity_) * length / distance;
 }
 
-double PorousFlow::link_conductance(const Chamber& chamber, const ChamberLink& link) const {
-  const auto c = static_cast<std::size_t>(link.cell);
-  if (kind_[c] != CellKind::rock || !(void_fraction_[c] > 0.0)) return 0.0;
-  const bool from_chamber = chamber.pressure >= pressure_[c];
-  const double mass = from_chamber ? chamber.mass : mass_[c];
-  if (!(mass > 0.0)) return 0.0;
-  const double density = from_chamber ? mass / chamber.volume : mass / (void_fraction_[c] * grid_.dx * grid_.dy);
-  // Into the cell's cracks over the wall length inside it, across half a cell: the cracks carry
-  // the flow whatever their direction, so their full aperture h² = h̄_x² + h̄_y² (void_raster.hpp).
-  const double height_squared = height_x_[c] * height_x_[c] + height_y_[c] * height_y_[c];
-  const double distance = 0.25 * (grid_.dx + grid_.dy);
-  return void_fraction_[c] * density * height_squared / (12.0 * eddy_viscosity_) * link.length / distance;
-}
-
 double PorousFlow::stable_time_step() const {
-  // Σ_f K_f and the highest pressure among each cell and its neighbours, face by face.
+  // Σ_f K_f and the highest pressure among each node (a free cell, or a chamber with its cells)
+  // and its neighbours, face by face.
+  const std::size_t count = mass_.size(), nodes = count + chambers_.size();
+  auto node = [&](std::int64_t cell) {
+    return owner_[cell] >= 0 ? count + static_cast<std::size_t>(owner_[cell]) : static_cast<std::size_t>(cell);
+  };
   std::vector<double>& sum = scratch_sum_;
   std::vector<double>& high = scratch_high_;
-  sum.assign(mass_.size(), 0.0);
-  high = pressure_;
+  sum.assign(nodes, 0.0);
+  high.assign(nodes, 0.0);
+  for (std::size_t c = 0; c < count; ++c) high[node(static_cast<std::int64_t>(c))] = pressure_[c];
   auto face = [&](std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length, double distance) {
     const double k = face_conductance(a, b, heights, length, distance);
     if (!(k > 0.0)) return;
-    sum[a] += k, sum[b] += k;
+    const std::size_t na = node(a), nb = node(b);
+    sum[na] += k, sum[nb] += k;
     if (kind_[a] == CellKind::rock && kind_[b] == CellKind::rock)
-      high[a] = std::max(high[a], pressure_[b]), high[b] = std::max(high[b], pressure_[a]);
+      high[na] = std::max(high[na], pressure_[b]), high[nb] = std::max(high[nb], pressure_[a]);
   };
   for (std::int32_t j = 0; j < grid_.ny; ++j)
     for (std::int32_t i = 0; i < grid_.nx; ++i) {
@@ -173,25 +204,15 @@ double PorousFlow::stable_time_step() const {
       if (i + 1 < grid_.nx) face(c, c + 1, height_x_, grid_.dy, grid_.dx);
       if (j + 1 < grid_.ny) face(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy);
     }
-  double step = std::numeric_limits<double>::infinity();
-  for (const Chamber& chamber : chambers_) {
-    double chamber_sum = 0.0, chamber_high = chamber.pressure;
-    for (const ChamberLink& link : chamber.links) {
-      const double k = link_conductance(chamber, link);
-      if (!(k > 0.0)) continue;
-      chamber_sum += k, sum[link.cell] += k;
-      chamber_high = std::max(chamber_high, pressure_[link.cell]);
-      high[link.cell] = std::max(high[link.cell], chamber.pressure);
-    }
-    if (chamber_sum > 0.0 && chamber_high > 0.0)
-      step = std::min(step, chamber.volume * gas_.density(chamber_high) / (gas_.exponent * chamber_high * chamber_sum));
-  }
-  // Linearised about the higher of its own and its neighbours' pressures: a cell that receives gas
+  // Linearised about the higher of its own and its neighbours' pressures: a node that receives gas
   // is then limited as if it already held the upstream's, so it cannot overshoot it.
   const double area = grid_.dx * grid_.dy;
-  for (std::size_t c = 0; c < mass_.size(); ++c) {
-    if (kind_[c] != CellKind::rock || !(sum[c] > 0.0) || !(high[c] > 0.0)) continue;
-    step = std::min(step, void_fraction_[c] * area * gas_.density(high[c]) / (gas_.exponent * high[c] * sum[c]));
+  double step = std::numeric_limits<double>::infinity();
+  for (std::size_t n = 0; n < nodes; ++n) {
+    if (!(sum[n] > 0.0) || !(high[n] > 0.0)) continue;
+    if (n < count && kind_[n] != CellKind::rock) continue;
+    const double volume = n < count ? void_fraction_[n] * area : chambers_[n - count].volume;
+    step = std::min(step, volume * gas_.density(high[n]) / (gas_.exponent * high[n] * sum[n]));
   }
   return step;
 }
@@ -213,17 +234,11 @@ void PorousFlow::euler_step(double time_step) {
         change_[c] -= flux, change_[c + grid_.nx] += flux;
       }
     }
-  for (Chamber& chamber : chambers_) {
-    double out = 0.0;
-    for (const ChamberLink& link : chamber.links) {
-      const double flux = time_step * link_conductance(chamber, link) * (chamber.pressure - pressure_[link.cell]);
-      out += flux, change_[link.cell] += flux;
-    }
-    chamber.mass -= out;
-  }
   for (std::size_t c = 0; c < mass_.size(); ++c) {
     if (kind_[c] == CellKind::vent) {
       vented_ += change_[c];
+    } else if (owner_[c] >= 0) {
+      chambers_[static_cast<std::size_t>(owner_[c])].mass += change_[c];
     } else {
       mass_[c] += change_[c];  // never clamped: a stable step keeps it >= 0, and clamping would create mass
     }

@@ -50,12 +50,6 @@ struct PorousGeometry {
   std::vector<double> void_fraction, height_x, height_y;
 };
 
-/// A chamber's link to a grid cell: the length of its wall inside the cell [m].
-struct ChamberLink {
-  std::int64_t cell;
-  double length;
-};
-
 /// The seed 000 gas flow; see the file comment.
 class PorousFlow {
 public:
@@ -75,17 +69,23 @@ public:
   void set_pressure(std::int64_t cell, double pressure);
   /// Adds gas mass to a rock cell with a void [kg/m] (a hole releasing its products).
   void add_mass(std::int64_t cell, double mass);
-  /// Restores the cells' and chambers' masses and the vented mass of a saved state (checkpoints).
-  void restore(std::vector<double> mass, const std::vector<double>& chamber_mass, double vented);
+  /// Restores the cells' and chambers' masses, the cells' chambers and the vented mass of a saved
+  /// state (checkpoints).
+  void restore(std::vector<double> mass, const std::vector<double>& chamber_mass, std::vector<std::int32_t> owner, double vented);
+  /// Chamber of each cell, −1 for none.
+  const std::vector<std::int32_t>& owner() const { return owner_; }
 
-  /// Chambers: lumped voids with one well-mixed pressure, p = c (M/V)^γ (a blasthole, whose open
-  /// space the lubrication law of the cracks does not describe). A chamber exchanges gas with the
-  /// cells its wall crosses through their cracks: K = α ρ_u h² L/(12 μ_t d), h² = h̄_x² + h̄_y² the
-  /// cell's full crack aperture, L the wall length inside the cell and d a quarter of dx + dy (from
-  /// the wall to the cell's centre, on average); ρ_u upstream. Adds a chamber without gas.
+  /// Chambers: lumped voids with one well-mixed pressure p = c (M/V)^γ, a blasthole whose open
+  /// space the lubrication law of thin cracks does not describe. A chamber holds its hole and the
+  /// cells its wall crosses: their crack voids share its pressure (so the gas stands at the mouth
+  /// of every crack that meets the wall, as in seed 000's grid, where the hole's cells hold the
+  /// hole's gas), and it exchanges gas with the other cells across their faces as a cell does,
+  /// with its cells' cracks and its own density upstream. Adds a chamber without gas.
   std::size_t add_chamber();
-  /// The chamber's current volume [m²] and links; its mass stays, its pressure follows the volume.
-  void set_chamber(std::size_t chamber, double volume, std::vector<ChamberLink> links);
+  /// The chamber's hole area [m²] and the cells its wall crosses now (a vent cell, or a cell another
+  /// chamber holds, stays out): cells it leaves take their share of its gas, cells it joins bring
+  /// theirs. Call after set_geometry; its pressure follows its new volume.
+  void set_chamber(std::size_t chamber, double hole_volume, const std::vector<std::int64_t>& cells);
   /// Adds gas mass to a chamber [kg/m] (the charge's products at t_h).
   void add_chamber_mass(std::size_t chamber, double mass);
   double chamber_pressure(std::size_t chamber) const { return chambers_.at(chamber).pressure; }
@@ -106,9 +106,11 @@ public:
   /// One forward-Euler step of exactly `time_step` [s], stable or not (for tests of the limit).
   void euler_step(double time_step);
 
-  /// Pressure of each cell [Pa] (atmospheric in vent cells; 0 in rock cells without gas).
+  /// Pressure of each cell [Pa] (atmospheric in vent cells, its chamber's in a chamber's cells, 0 in
+  /// rock cells without gas).
   const std::vector<double>& pressure() const { return pressure_; }
-  /// Gas mass per unit thickness in each cell, α ρ A [kg/m] (vent cells hold none).
+  /// Gas mass per unit thickness in each cell, α ρ A [kg/m] (vent cells and a chamber's cells hold
+  /// none: the chamber holds it).
   const std::vector<double>& mass() const { return mass_; }
   /// Σ mass over the rock cells and chambers [kg/m].
   double total_mass() const;
@@ -117,15 +119,16 @@ public:
 
 private:
   struct Chamber {
-    double volume = 0.0, mass = 0.0, pressure = 0.0;
-    std::vector<ChamberLink> links;
+    double hole_volume = 0.0;  ///< the hole's area [m²]
+    double volume = 0.0;       ///< the hole and its cells' crack voids [m²]
+    double mass = 0.0, pressure = 0.0;
   };
+  /// Density of the gas a cell holds, its chamber's if it has one [kg/m³].
+  double node_density(std::int64_t cell) const;
   /// K of the face between cell a and its neighbour b (length `length`, centre distance
   /// `distance`, heights `heights` per cell): the mass flux from a to b is K (p_a − p_b) [kg/(m Pa s)].
   double face_conductance(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length,
                           double distance) const;
-  /// K of a chamber's link: the flux from the chamber into the cell is K (p_chamber − p_cell).
-  double link_conductance(const Chamber& chamber, const ChamberLink& link) const;
   void update_pressures();
 
   FlowGrid grid_;
@@ -137,6 +140,7 @@ private:
   std::vector<double> void_fraction_, height_x_, height_y_;
   std::vector<double> mass_, pressure_, change_;
   std::vector<Chamber> chambers_;
+  std::vector<std::int32_t> owner_;                         ///< per cell: its chamber, −1 for none
   mutable std::vector<double> scratch_sum_, scratch_high_;  ///< of stable_time_step
   double vented_ = 0.0;
 };

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,8 +46,9 @@ void PorousFlowGas::update(const GasGeometry& geometry, double time) {
   const FlowGrid& grid = parameters_.grid;
   std::vector<CrackVoid> cracks;
   std::vector<std::int32_t> crack_joints;
+  // Every broken joint: a closed one adds no void, but where its cell holds gas (at a hole's wall,
+  // in the hole's chamber) the pressure acts on its faces and opens it.
   auto add_crack = [&](std::size_t j) {
-    if (!(geometry.joint_volume[j] > 0.0)) return;
     const auto& n = topology_.joint_nodes[j];
     cracks.push_back({0.5 * (x[n[0]] + x[n[2]]), 0.5 * (y[n[0]] + y[n[2]]), 0.5 * (x[n[1]] + x[n[3]]), 0.5 * (y[n[1]] + y[n[3]]),
                       geometry.joint_volume[j]});
@@ -62,14 +64,13 @@ void PorousFlowGas::update(const GasGeometry& geometry, double time) {
   const PorousGeometry voids = rasterise_cracks(grid, cracks);
   flow_.set_geometry(voids);
   for (std::size_t h = 0; h < charges_.size(); ++h) {
-    std::vector<ChamberLink> links;
+    std::vector<std::int64_t> cells;
     if (!charges_[h].liner)
-      for (const auto& [a, b] : topology_.hole_edges[h]) {
-        const double length = std::hypot(x[b] - x[a], y[b] - y[a]);
-        for (const auto& [cell, fraction] : segment_cells(grid, x[a], y[a], x[b], y[b]))
-          links.push_back({cell, fraction * length});
-      }
-    flow_.set_chamber(h, std::max(geometry.hole_volume[h], 1e-6 * initial_volume_[h]), std::move(links));
+      for (const auto& [a, b] : topology_.hole_edges[h])
+        for (const auto& [cell, fraction] : segment_cells(grid, x[a], y[a], x[b], y[b])) cells.push_back(cell);
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    flow_.set_chamber(h, std::max(geometry.hole_volume[h], 1e-6 * initial_volume_[h]), cells);
     if (!released_[h] && !charges_[h].liner && time >= charges_[h].start_time && fill_density_[h] > 0.0) {
       flow_.add_chamber_mass(h, initial_volume_[h] * fill_density_[h]);
       released_[h] = 1;
@@ -90,14 +91,15 @@ void PorousFlowGas::update(const GasGeometry& geometry, double time) {
     const auto j = static_cast<std::int32_t>(std::floor((my - grid.y0) / grid.dy));
     if (i < 0 || j < 0 || i >= grid.nx || j >= grid.ny) continue;
     const auto c = static_cast<std::size_t>(grid.index(i, j));
-    if (!(mass[c] > 0.0)) continue;
+    const bool has_gas = flow_.owner()[c] >= 0 ? pressure[c] > 0.0 : mass[c] > 0.0;
+    if (!has_gas) continue;
     joint_pressure_[static_cast<std::size_t>(crack_joints[k])] = pressure[c];
     joint_group_[static_cast<std::size_t>(crack_joints[k])] = 0;
     ++wetted;
   }
   double gas_void = 0.0;
   for (std::size_t c = 0; c < mass.size(); ++c)
-    if (mass[c] > 0.0) gas_void += voids.void_fraction[c] * grid.dx * grid.dy;
+    if (mass[c] > 0.0 || (flow_.owner()[c] >= 0 && pressure[c] > 0.0)) gas_void += voids.void_fraction[c] * grid.dx * grid.dy;
   for (std::size_t h = 0; h < charges_.size(); ++h)
     if (flow_.chamber_mass(h) > 0.0) gas_void += geometry.hole_volume[h];
   for (std::size_t h = 0; h < charges_.size(); ++h) {
@@ -116,6 +118,7 @@ void PorousFlowGas::save_state(core::CheckpointWriter& writer) const {
   std::vector<double> chamber_mass;
   for (std::size_t h = 0; h < charges_.size(); ++h) chamber_mass.push_back(flow_.chamber_mass(h));
   writer.write(chamber_mass);
+  writer.write(flow_.owner());
   writer.write(flow_.vented_mass());
   writer.write(released_);
   writer.write(last_time_);
@@ -133,6 +136,8 @@ void PorousFlowGas::load_state(core::CheckpointReader& reader) {
   reader.read(mass, static_cast<std::size_t>(parameters_.grid.size()), "gas cell masses");
   std::vector<double> chamber_mass;
   reader.read(chamber_mass, charges_.size(), "gas hole masses");
+  std::vector<std::int32_t> owner;
+  reader.read(owner, static_cast<std::size_t>(parameters_.grid.size()), "gas cell chambers");
   const double vented = reader.read<double>("vented gas mass");
   reader.read(released_, charges_.size(), "gas release flags");
   reader.read(last_time_, "gas time");
@@ -143,7 +148,7 @@ void PorousFlowGas::load_state(core::CheckpointReader& reader) {
   reader.read(hole_wetted_joints_, charges_.size(), "gas wetted joints");
   reader.read(hole_group_, charges_.size(), "gas hole groups");
   reader.read(joint_group_, topology_.joint_nodes.size(), "gas joint groups");
-  flow_.restore(std::move(mass), chamber_mass, vented);
+  flow_.restore(std::move(mass), chamber_mass, std::move(owner), vented);
 }
 
 }  // namespace brisance::gas

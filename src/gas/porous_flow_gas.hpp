@@ -6,10 +6,10 @@
 /// voids α, h̄ at x^n keep each cell's gas mass (its pressure follows its new void), the gas then
 /// advances from t^{n−1} to t^n, and its pressures load the walls and crack faces of step n.
 ///
-///  * Every hole is a chamber (PorousFlow): one well-mixed pressure in its current area, linked to
-///    the cells its wall crosses. A charged hole releases its products at t_h (after its pulse
+///  * Every hole is a chamber (PorousFlow): one well-mixed pressure in its current area and the
+///    crack voids of the cells its wall crosses. A charged hole releases its products at t_h (after its pulse
 ///    has fallen to p_gm): the mass V₀ ρ_fill (ρ_fill = ρ_e (d_e/d_b)², the charge's mass over the
-///    hole's area) goes into its chamber. A lined hole releases nothing and has no links.
+///    hole's area) goes into its chamber. A lined hole releases nothing and holds no cells.
 ///  * Cracks are the broken joints with their opened area, along the mid-line of their faces.
 ///  * A crack face carries the pressure of the cell holding the crack's midpoint; a hole wall its
 ///    chamber's.

@@ -3,7 +3,8 @@
 // releases exactly its charge's mass at t_h, which the flow then only moves (into the cracks, out
 // through the vents of a free side) but never makes or loses; its pressure loads the hole wall and
 // the wetted crack faces; a lined hole releases nothing; the energy balance holds with the gas's
-// work; a resumed run gives the same bits; and the scenario keys are checked.
+// work; a resumed run gives the same bits; the gas drives a notch that the pulse alone leaves; and
+// the scenario keys are checked.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -144,6 +145,91 @@ TEST(PorousFlowRun, ResumedRunGivesTheSameBits) {
   EXPECT_EQ(first.solver.nodes().y, second.solver.nodes().y);
   EXPECT_EQ(first.gas().flow().mass(), second.gas().flow().mass());
   EXPECT_EQ(first.solver.gas()->hole_pressure()[0], second.solver.gas()->hole_pressure()[0]);
+}
+
+/// A 100 mm hole with a weak charge (40 mm in the hole: p_gm = 6.3 MPa, peak factor 1), whose pulse
+/// alone breaks no joint, and a 150 mm notch from its wall along +x (the radial zone's ray of
+/// edges, pre-broken): the broken joints after 2 ms with the given [gas] table or lined.
+std::size_t notch_breaks(const std::string& gas, bool liner, double& reach) {
+  std::string toml = std::string(R"(
+[domain]
+width = "1.2 m"
+height = "1.2 m"
+[[hole]]
+name = "blasthole"
+diameter = "100 mm"
+charge = "small"
+)") + (liner ? "liner = true\n" : "") +
+                     R"(
+[explosive.small]
+base = "seed001"
+charge_diameter = "40 mm"
+peak_factor = 1
+[mesh]
+pattern = "radial"
+radial_radius = "0.45 m"
+size_at_holes = "10 mm"
+size_max = "40 mm"
+[rock]
+density = "2825 kg/m3"
+youngs_modulus = "18 GPa"
+poisson_ratio = 0.17
+damping = 1.0
+[fracture]
+tensile_strength = "6 MPa"
+cohesion = "19 MPa"
+friction_angle = 40
+fracture_energy_mode_i = "200 J/m2"
+fracture_energy_mode_ii = "600 J/m2"
+joint_normal_penalty = "540 GPa"
+joint_shear_penalty = "540 GPa"
+contact_penalty = "78.2 GPa"
+sliding_friction_angle = 40
+[boundary]
+left = "non_reflecting"
+right = "non_reflecting"
+top = "non_reflecting"
+bottom = "non_reflecting"
+[run]
+end_time = "2 ms"
+[gas]
+)" + gas;
+  Blast b(toml);
+  const fracture::JointSet& joints = b.solver.joints();
+  const fdem::NodeArrays& nodes = b.solver.nodes();
+  std::vector<std::int32_t> notch;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto& n = joints.nodes[j];
+    bool on_ray = true;
+    for (const std::int32_t node : {n[0], n[1]})
+      on_ray &= nodes.y0[node] == 0.0 && nodes.x0[node] > 0.0 && nodes.x0[node] < 0.2 + 1e-9;
+    if (on_ray) notch.push_back(static_cast<std::int32_t>(j));
+  }
+  EXPECT_GE(notch.size(), 6u);
+  b.solver.pre_break_joints(notch);
+  while (b.solver.time() < b.scenario.run.end_time) b.solver.step();
+  reach = 0.0;
+  for (const fracture::BreakRecord& record : joints.breaks) reach = std::max(reach, std::hypot(record.x, record.y));
+  return joints.breaks.size();
+}
+
+TEST(PorousFlowRun, GasDrivesANotchThatThePulseAloneLeaves) {
+  double reach_porous = 0.0, reach_front = 0.0, reach_lined = 0.0;
+  // The gas must enter a notch that the hole's pressure opens by tens of micrometres: with the
+  // cubic law its diffusivity γ p h²/(12 μ_t) is 0.02 m²/s at μ_t = 0.1 Pa s (0.4 s to fill
+  // 0.1 m: it never does within the run) and 20 m²/s at 10⁻⁴ Pa s (0.4 ms).
+  const std::string fast = "model = \"porous_flow\"\neddy_viscosity = \"1e-4 Pa s\"\n";
+  const std::size_t porous_breaks = notch_breaks(fast, false, reach_porous);
+  const std::size_t front_breaks = notch_breaks("front_speed = \"200 m/s\"\n", false, reach_front);
+  const std::size_t lined = notch_breaks(fast, true, reach_lined);
+  std::printf("new breaks after 2 ms: porous flow %zu (reach %.3f m), front %zu (reach %.3f m), lined %zu\n", porous_breaks,
+              reach_porous, front_breaks, reach_front, lined);
+  // K_I = (p - 0) sqrt(pi a) = 6.3 MPa sqrt(pi 0.2 m) = 5 MPa m^0.5 with the gas in the notch, above
+  // sqrt(E' G_I) = 1.9 MPa m^0.5: it grows; the lined notch's faces carry nothing once the pulse is over.
+  EXPECT_GT(porous_breaks, 5u);
+  EXPECT_GT(reach_porous, 0.25);
+  EXPECT_GT(front_breaks, 5u);
+  EXPECT_EQ(lined, 0u);
 }
 
 TEST(PorousFlowRun, KeysAreChecked) {
