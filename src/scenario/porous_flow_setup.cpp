@@ -1,14 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scenario/porous_flow_setup.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "core/error.hpp"
 
 namespace brisance::scenario {
 
 gas::PorousFlowParameters porous_flow_parameters(const Scenario& scenario, const mesh::TriangleMesh& mesh,
-                                                 const gas::PolytropicGas& products) {
+                                                 const std::vector<fdem::GasHole>& holes, double gamma) {
   const GasSpec& spec = *scenario.gas;
+  std::optional<gas::PolytropicGas> products;
+  for (const fdem::GasHole& hole : holes) {
+    if (!(hole.fill_density > 0.0)) continue;
+    const gas::PolytropicGas own{hole.charge.fill_pressure / std::pow(hole.fill_density, gamma), gamma};
+    if (products && std::abs(own.coefficient / products->coefficient - 1.0) > 1e-9)
+      throw InputError(fmt::format("{}: [gas] model = \"porous_flow\" needs one adiabat for all charges (one explosive)",
+                                   scenario.locations.at("gas")));
+    products = own;
+  }
+  if (!products)
+    throw InputError(fmt::format("{}: [gas] model = \"porous_flow\" needs a hole with a Chapman-Jouguet charge",
+                                 scenario.locations.at("gas")));
   bool free_side[4] = {false, false, false, false};  // left, right, bottom, top
   for (const auto& [side, kind] : scenario.boundaries) {
     if (kind != core::BoundaryKind::free) continue;
@@ -33,7 +50,7 @@ gas::PorousFlowParameters porous_flow_parameters(const Scenario& scenario, const
   const double y0 = 0.5 * (*y_low + *y_high) - 0.5 * inner_y * size - (free_side[2] ? size : 0.0);
   gas::PorousFlowParameters parameters;
   parameters.grid = {x0, y0, size, size, inner_x + free_side[0] + free_side[1], inner_y + free_side[2] + free_side[3]};
-  parameters.products = products;
+  parameters.products = *products;
   parameters.eddy_viscosity = spec.eddy_viscosity;
   parameters.atmospheric_pressure = spec.atmospheric_pressure;
   const gas::FlowGrid& grid = parameters.grid;

@@ -520,22 +520,8 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
     setup.loads.push_back(std::move(load));
   }
   if (setup.gas && gas_gamma) setup.gas->parameters.adiabatic_exponent = *gas_gamma;
-  if (setup.gas && scenario.gas->porous_flow) {
-    // One adiabat p = c ρ^γ for the products of every charge, through each hole's fill state (p_gm, ρ_fill).
-    std::optional<gas::PolytropicGas> products;
-    for (const fdem::GasHole& hole : setup.gas->holes) {
-      if (!(hole.fill_density > 0.0)) continue;
-      const gas::PolytropicGas own{hole.charge.fill_pressure / std::pow(hole.fill_density, *gas_gamma), *gas_gamma};
-      if (products && std::abs(own.coefficient / products->coefficient - 1.0) > 1e-9)
-        throw InputError(fmt::format("{}: [gas] model = \"porous_flow\" needs one adiabat for all charges (one explosive)",
-                                     scenario.locations.at("gas")));
-      products = own;
-    }
-    if (!products)
-      throw InputError(fmt::format("{}: [gas] model = \"porous_flow\" needs a hole with a Chapman-Jouguet charge",
-                                   scenario.locations.at("gas")));
-    setup.gas->porous_flow = porous_flow_parameters(scenario, mesh, *products);
-  }
+  if (setup.gas && scenario.gas->porous_flow)
+    setup.gas->porous_flow = porous_flow_parameters(scenario, mesh, setup.gas->holes, gas_gamma.value_or(3.0));
   if (setup.gas && (!setup.fracture || !setup.contact))
     throw InputError(fmt::format("{}: [gas] needs [fracture] (with its contact keys): the gas flows through broken joints",
                                  scenario.locations.at("gas")));
