@@ -178,7 +178,18 @@ double PorousFlow::face_conductance(std::int64_t a, std::int64_t b, const std::v
   return void_fraction_[upstream] * density * height * height / (12.0 * eddy_viscosity_) * length / distance;
 }
 
-double PorousFlow::stable_time_step() const {
+void PorousFlow::compute_conductances() const {
+  conductance_x_.assign(mass_.size(), 0.0);
+  conductance_y_.assign(mass_.size(), 0.0);
+  for (std::int32_t j = 0; j < grid_.ny; ++j)
+    for (std::int32_t i = 0; i < grid_.nx; ++i) {
+      const std::int64_t c = grid_.index(i, j);
+      if (i + 1 < grid_.nx) conductance_x_[c] = face_conductance(c, c + 1, height_x_, grid_.dy, grid_.dx);
+      if (j + 1 < grid_.ny) conductance_y_[c] = face_conductance(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy);
+    }
+}
+
+double PorousFlow::limit_from_conductances() const {
   // Σ_f K_f and the highest pressure among each node (a free cell, or a chamber with its cells)
   // and its neighbours, face by face.
   const std::size_t count = mass_.size(), nodes = count + chambers_.size();
@@ -190,8 +201,7 @@ double PorousFlow::stable_time_step() const {
   sum.assign(nodes, 0.0);
   high.assign(nodes, 0.0);
   for (std::size_t c = 0; c < count; ++c) high[node(static_cast<std::int64_t>(c))] = pressure_[c];
-  auto face = [&](std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length, double distance) {
-    const double k = face_conductance(a, b, heights, length, distance);
+  auto face = [&](std::int64_t a, std::int64_t b, double k) {
     if (!(k > 0.0)) return;
     const std::size_t na = node(a), nb = node(b);
     sum[na] += k, sum[nb] += k;
@@ -201,8 +211,8 @@ double PorousFlow::stable_time_step() const {
   for (std::int32_t j = 0; j < grid_.ny; ++j)
     for (std::int32_t i = 0; i < grid_.nx; ++i) {
       const std::int64_t c = grid_.index(i, j);
-      if (i + 1 < grid_.nx) face(c, c + 1, height_x_, grid_.dy, grid_.dx);
-      if (j + 1 < grid_.ny) face(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy);
+      if (i + 1 < grid_.nx) face(c, c + 1, conductance_x_[c]);
+      if (j + 1 < grid_.ny) face(c, c + grid_.nx, conductance_y_[c]);
     }
   // Linearised about the higher of its own and its neighbours' pressures: a node that receives gas
   // is then limited as if it already held the upstream's, so it cannot overshoot it.
@@ -217,20 +227,23 @@ double PorousFlow::stable_time_step() const {
   return step;
 }
 
-void PorousFlow::euler_step(double time_step) {
+double PorousFlow::stable_time_step() const {
+  compute_conductances();
+  return limit_from_conductances();
+}
+
+void PorousFlow::apply_fluxes(double time_step) {
   std::fill(change_.begin(), change_.end(), 0.0);
   // Each face once: the flux leaves one cell and enters the other, so the update conserves mass exactly.
   for (std::int32_t j = 0; j < grid_.ny; ++j)
     for (std::int32_t i = 0; i < grid_.nx; ++i) {
       const std::int64_t c = grid_.index(i, j);
       if (i + 1 < grid_.nx) {
-        const double flux =
-            time_step * face_conductance(c, c + 1, height_x_, grid_.dy, grid_.dx) * (pressure_[c] - pressure_[c + 1]);
+        const double flux = time_step * conductance_x_[c] * (pressure_[c] - pressure_[c + 1]);
         change_[c] -= flux, change_[c + 1] += flux;
       }
       if (j + 1 < grid_.ny) {
-        const double flux = time_step * face_conductance(c, c + grid_.nx, height_y_, grid_.dx, grid_.dy) *
-                            (pressure_[c] - pressure_[c + grid_.nx]);
+        const double flux = time_step * conductance_y_[c] * (pressure_[c] - pressure_[c + grid_.nx]);
         change_[c] -= flux, change_[c + grid_.nx] += flux;
       }
     }
@@ -246,17 +259,24 @@ void PorousFlow::euler_step(double time_step) {
   update_pressures();
 }
 
+void PorousFlow::euler_step(double time_step) {
+  compute_conductances();
+  apply_fluxes(time_step);
+}
+
 std::int64_t PorousFlow::advance(double time_step, double safety) {
   if (!(time_step >= 0.0) || !(safety > 0.0 && safety <= 1.0))
     throw std::invalid_argument(fmt::format("porous flow: advance by {} s with safety {}", time_step, safety));
   double remaining = time_step;
   std::int64_t steps = 0;
   while (remaining > 0.0) {
-    const double limit = safety * stable_time_step();
+    // The faces' conductances once per sub-step: they give both its limit and its fluxes.
+    compute_conductances();
+    const double limit = safety * limit_from_conductances();
     // Equal sub-steps over what remains, each within the current limit.
     const double count = std::isfinite(limit) ? std::ceil(remaining / limit * (1.0 - 1e-12)) : 1.0;
     const double step = remaining / std::max(1.0, count);
-    euler_step(step);
+    apply_fluxes(step);
     remaining -= step;
     ++steps;
     if (remaining <= 1e-12 * time_step) break;

@@ -129,6 +129,13 @@ private:
   /// `distance`, heights `heights` per cell): the mass flux from a to b is K (p_a − p_b) [kg/(m Pa s)].
   double face_conductance(std::int64_t a, std::int64_t b, const std::vector<double>& heights, double length,
                           double distance) const;
+  /// K of every face at the current state into conductance_x_ (face of cell c to c + 1) and
+  /// conductance_y_ (to c + nx); 0 where closed.
+  void compute_conductances() const;
+  /// The stable step from the conductances compute_conductances() left (see stable_time_step).
+  double limit_from_conductances() const;
+  /// One forward-Euler step of the masses with those conductances, then the new pressures.
+  void apply_fluxes(double time_step);
   void update_pressures();
 
   FlowGrid grid_;
@@ -140,8 +147,9 @@ private:
   std::vector<double> void_fraction_, height_x_, height_y_;
   std::vector<double> mass_, pressure_, change_;
   std::vector<Chamber> chambers_;
-  std::vector<std::int32_t> owner_;                         ///< per cell: its chamber, −1 for none
-  mutable std::vector<double> scratch_sum_, scratch_high_;  ///< of stable_time_step
+  std::vector<std::int32_t> owner_;                            ///< per cell: its chamber, −1 for none
+  mutable std::vector<double> scratch_sum_, scratch_high_;     ///< of limit_from_conductances
+  mutable std::vector<double> conductance_x_, conductance_y_;  ///< of compute_conductances
   double vented_ = 0.0;
 };
 
