@@ -20,26 +20,31 @@ double damping_rate(double damping_ratio, double largest_extent, const material:
   return 2.0 * damping_ratio * lowest_frequency;
 }
 
+void remove_rigid_part(std::span<const double> weight, std::span<const double> x, std::span<const double> y, double* vx,
+                       double* vy, std::size_t stride) {
+  double total = 0.0, mean_x = 0.0, mean_y = 0.0, centre_x = 0.0, centre_y = 0.0;
+  for (std::size_t i = 0; i < weight.size(); ++i) {
+    total += weight[i];
+    mean_x += weight[i] * vx[i * stride], mean_y += weight[i] * vy[i * stride];
+    centre_x += weight[i] * x[i], centre_y += weight[i] * y[i];
+  }
+  centre_x /= total, centre_y /= total;
+  mean_x /= total, mean_y /= total;
+  double moment = 0.0, inertia = 0.0;
+  for (std::size_t i = 0; i < weight.size(); ++i) {
+    const double rx = x[i] - centre_x, ry = y[i] - centre_y;
+    moment += weight[i] * (rx * (vy[i * stride] - mean_y) - ry * (vx[i * stride] - mean_x));
+    inertia += weight[i] * (rx * rx + ry * ry);
+  }
+  const double spin = moment / inertia;
+  for (std::size_t i = 0; i < weight.size(); ++i) {
+    vx[i * stride] -= mean_x - spin * (y[i] - centre_y);
+    vy[i * stride] -= mean_y + spin * (x[i] - centre_x);
+  }
+}
+
 void remove_rigid_motion(fdem::NodeArrays& nodes) {
-  double mass = 0.0, momentum_x = 0.0, momentum_y = 0.0, centre_x = 0.0, centre_y = 0.0;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    mass += nodes.mass[i];
-    momentum_x += nodes.mass[i] * nodes.vx[i], momentum_y += nodes.mass[i] * nodes.vy[i];
-    centre_x += nodes.mass[i] * nodes.x[i], centre_y += nodes.mass[i] * nodes.y[i];
-  }
-  centre_x /= mass, centre_y /= mass;
-  const double velocity_x = momentum_x / mass, velocity_y = momentum_y / mass;
-  double angular_momentum = 0.0, inertia = 0.0;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const double rx = nodes.x[i] - centre_x, ry = nodes.y[i] - centre_y;
-    angular_momentum += nodes.mass[i] * (rx * (nodes.vy[i] - velocity_y) - ry * (nodes.vx[i] - velocity_x));
-    inertia += nodes.mass[i] * (rx * rx + ry * ry);
-  }
-  const double spin = angular_momentum / inertia;
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    nodes.vx[i] -= velocity_x - spin * (nodes.y[i] - centre_y);
-    nodes.vy[i] -= velocity_y + spin * (nodes.x[i] - centre_x);
-  }
+  remove_rigid_part(nodes.mass, nodes.x, nodes.y, nodes.vx.data(), nodes.vy.data(), 1);
 }
 
 RelaxationResult relax(fdem::Solver& solver, const RelaxationSettings& settings) {

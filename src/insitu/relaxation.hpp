@@ -3,6 +3,7 @@
 /// Dynamic relaxation of the in-situ stress before a blast (seed 001, section 2.3, Fig. 3).
 #include <cstdint>
 #include <functional>
+#include <span>
 
 #include "fdem/solver.hpp"
 #include "insitu/far_field.hpp"
@@ -65,6 +66,12 @@ double critical_speed(const FarFieldStress& stress, double y, double velocity_ra
 /// Damping proportional to mass leaves the static equilibrium K u = f unchanged.
 double damping_rate(double damping_ratio, double largest_extent, const material::ElasticMaterial& rock);
 
+/// Subtracts from a nodal vector field v (components vx[i·stride], vy[i·stride]) its rigid-body part
+/// with the node weights w: the weighted mean Σ w v/Σ w and the rotation ω = Σ w r × v / Σ w |r|²
+/// about the weighted centre (r from it; x, y the positions). With w = 1 this is the orthogonal
+/// projection onto the complement of the rigid modes; with the masses, see remove_rigid_motion.
+void remove_rigid_part(std::span<const double> weight, std::span<const double> x, std::span<const double> y, double* vx,
+                       double* vy, std::size_t stride);
 /// Subtracts from the nodal velocities their rigid-body part: the centre-of-mass velocity P/M and the
 /// rotation ω = H/I about the centre of mass (H the angular momentum, I the polar moment of inertia).
 void remove_rigid_motion(fdem::NodeArrays& nodes);

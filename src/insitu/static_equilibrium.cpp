@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "fracture/joint_set.hpp"
+#include "insitu/relaxation.hpp"
 
 namespace brisance::insitu {
 namespace {
@@ -132,32 +133,6 @@ void remove_held(const std::vector<HeldNode>& held, std::vector<double>& v) {
   }
 }
 
-/// Removes the rigid-body part of a nodal vector v with the node weights w: the weighted mean
-/// translation and the rotation about the weighted centre (x, y are the current positions).
-/// With w = 1 this is the orthogonal projection onto the complement of the rigid modes.
-void remove_rigid(const std::vector<double>& w, const std::vector<double>& x, const std::vector<double>& y,
-                  std::vector<double>& v) {
-  const std::size_t count = x.size();
-  double total = 0.0, mean_x = 0.0, mean_y = 0.0, centre_x = 0.0, centre_y = 0.0;
-  for (std::size_t i = 0; i < count; ++i) {
-    total += w[i];
-    mean_x += w[i] * v[2 * i], mean_y += w[i] * v[2 * i + 1];
-    centre_x += w[i] * x[i], centre_y += w[i] * y[i];
-  }
-  mean_x /= total, mean_y /= total, centre_x /= total, centre_y /= total;
-  double moment = 0.0, inertia = 0.0;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double rx = x[i] - centre_x, ry = y[i] - centre_y;
-    moment += w[i] * (rx * (v[2 * i + 1] - mean_y) - ry * (v[2 * i] - mean_x));
-    inertia += w[i] * (rx * rx + ry * ry);
-  }
-  const double spin = moment / inertia;
-  for (std::size_t i = 0; i < count; ++i) {
-    v[2 * i] -= mean_x - spin * (y[i] - centre_y);
-    v[2 * i + 1] -= mean_y + spin * (x[i] - centre_x);
-  }
-}
-
 double largest_nodal(const std::vector<double>& v) {
   double largest = 0.0;
   for (std::size_t i = 0; i + 1 < v.size(); i += 2) largest = std::max(largest, std::hypot(v[i], v[i + 1]));
@@ -229,7 +204,7 @@ StaticResult solve_static_equilibrium(fdem::Solver& solver, const StaticSettings
   auto projected_residual = [&]() {
     residual(solver, external, x, y, r);
     remove_held(held, r);
-    if (free_floating) remove_rigid(ones, x, y, r);
+    if (free_floating) remove_rigid_part(ones, x, y, r.data(), r.data() + 1, 2);
     return largest_nodal(r) / load_scale;
   };
   std::vector<double> best_x = x, best_y = y;
@@ -245,7 +220,7 @@ StaticResult solve_static_equilibrium(fdem::Solver& solver, const StaticSettings
         factor.solve(Eigen::Map<const Eigen::VectorXd>(r.data(), static_cast<Eigen::Index>(r.size())));
     std::copy(increment.data(), increment.data() + increment.size(), update.begin());
     remove_held(held, update);
-    if (free_floating) remove_rigid(nodes.mass, x, y, update);
+    if (free_floating) remove_rigid_part(nodes.mass, x, y, update.data(), update.data() + 1, 2);
     for (std::size_t i = 0; i < node_count; ++i) x[i] += update[2 * i], y[i] += update[2 * i + 1];
     ratio = projected_residual();
     if (ratio < best) {
