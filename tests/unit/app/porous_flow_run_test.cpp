@@ -19,6 +19,25 @@
 namespace brisance::app {
 namespace {
 
+/// Seed 001's sandstone and its joints (Table 1), the rock of every case here.
+const std::string seed001_rock = R"(
+[rock]
+density = "2825 kg/m3"
+youngs_modulus = "18 GPa"
+poisson_ratio = 0.17
+damping = 1.0
+[fracture]
+tensile_strength = "6 MPa"
+cohesion = "19 MPa"
+friction_angle = 40
+fracture_energy_mode_i = "200 J/m2"
+fracture_energy_mode_ii = "600 J/m2"
+joint_normal_penalty = "540 GPa"
+joint_shear_penalty = "540 GPa"
+contact_penalty = "78.2 GPa"
+sliding_friction_angle = 40
+)";
+
 std::string blast(const std::string& gas, bool liner = false) {
   return std::string(R"(
 [domain]
@@ -37,22 +56,8 @@ peak_factor = 6
 [mesh]
 size_at_holes = "25 mm"
 size_max = "60 mm"
-[rock]
-density = "2825 kg/m3"
-youngs_modulus = "18 GPa"
-poisson_ratio = 0.17
-damping = 1.0
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = "200 J/m2"
-fracture_energy_mode_ii = "600 J/m2"
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
-[boundary]
+)" + seed001_rock +
+         R"([boundary]
 left = "non_reflecting"
 right = "non_reflecting"
 top = "free"
@@ -170,22 +175,7 @@ pattern = "radial"
 radial_radius = "0.45 m"
 size_at_holes = "10 mm"
 size_max = "40 mm"
-[rock]
-density = "2825 kg/m3"
-youngs_modulus = "18 GPa"
-poisson_ratio = 0.17
-damping = 1.0
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = "200 J/m2"
-fracture_energy_mode_ii = "600 J/m2"
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
-[boundary]
+)" + seed001_rock + R"([boundary]
 left = "non_reflecting"
 right = "non_reflecting"
 top = "non_reflecting"
