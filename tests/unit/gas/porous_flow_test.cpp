@@ -4,7 +4,7 @@
 // linear diffusion rate D k² with D = γ p h̄²/(12 μ_t), the derived forward-Euler limit is sharp
 // (the shortest mode is stable at the limit and grows just past it), and a gas pulse spreads as
 // Barenblatt's similarity solutions of the porous-medium equation it reduces to (1D, and 2D radial:
-// the validation catalogue's case G4).
+// the validation catalogue's case G4), also when the gas starts in a hole's chamber.
 #include "gas/porous_flow.hpp"
 
 #include <gtest/gtest.h>
@@ -220,6 +220,52 @@ TEST(PorousFlow, GasPulseSpreadsAsTheRadialBarenblattPattleSolution) {
   EXPECT_NEAR(flow.total_mass(), initial, 1e-12 * initial);
   EXPECT_NEAR(second_moment, exact_moment, 0.01 * exact_moment);
   EXPECT_LT(difference / total, 0.01);
+}
+
+TEST(PorousFlow, GasReleasedInAChamberSpreadsAsTheRadialPointSource) {
+  // A hole (chamber) holding the cells around the origin releases its mass into a uniform network:
+  // far from the hole, the gas must spread as the point-source Barenblatt–Pattle solution of the
+  // same mass (catalogue G4), with the chamber's cells at its centre. Quadrant, as above.
+  const double gamma = products.exponent, m = gamma + 1.0, n = 1.0 / (m - 1.0), k = (m - 1.0) / (4.0 * m * m);
+  const double constant = std::pow(k * (n + 1.0) / std::numbers::pi, 1.0 / (n + 1.0)), xi_front = std::sqrt(constant / k);
+  const double height = 1e-3, fraction = 0.01;
+  const double diffusivity = height * height * products.coefficient * gamma / (12.0 * eddy_viscosity * (gamma + 1.0));
+  // Total (four-quadrant) mass M: ρ = M u(r, M^(m−1) D t) with u the unit-mass solution.
+  const double quadrant_mass = 5.0, mass = 4.0 * quadrant_mass / fraction;  // M of ρ (per unit void)
+  const double front = 0.5;                                                 // r_f at the end [m]
+  const double t1 = std::pow(front / xi_front, 2.0 * m) / (std::pow(mass, m - 1.0) * diffusivity);
+  const double dx = front / 100.0;
+  const FlowGrid grid{0.0, 0.0, dx, dx, 130, 130};
+  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+  flow.set_geometry(uniform(grid, fraction, height));
+  std::vector<std::int64_t> cells;
+  for (std::int32_t j = 0; j < 3; ++j)
+    for (std::int32_t i = 0; i < 3; ++i) cells.push_back(grid.index(i, j));
+  flow.add_chamber();
+  flow.set_chamber(0, 1e-6 * dx * dx, cells);
+  flow.add_chamber_mass(0, quadrant_mass);
+  flow.advance(t1, 0.9);
+  auto centre = [&](std::int32_t i, std::int32_t j) { return std::hypot((i + 0.5) * dx, (j + 0.5) * dx); };
+  const double tau = std::pow(mass, m - 1.0) * diffusivity * t1;
+  double moment = 0.0, total = flow.chamber_mass(0), difference = 0.0, exact_total = 0.0;
+  for (std::int32_t j = 0; j < grid.ny; ++j)
+    for (std::int32_t i = 0; i < grid.nx; ++i) {
+      const double r = centre(i, j);
+      const double xi = r * std::pow(tau, -0.5 / m);
+      const double exact = mass * std::pow(tau, -1.0 / m) * std::pow(std::max(0.0, constant - k * xi * xi), n);
+      moment += flow.mass()[grid.index(i, j)] * r * r, total += flow.mass()[grid.index(i, j)];
+      if (i >= 3 || j >= 3) {
+        difference += std::abs(flow.mass()[grid.index(i, j)] / (fraction * dx * dx) - exact), exact_total += exact;
+      }
+    }
+  const double second_moment = moment / total, exact_moment = front * front / (n + 2.0);
+  std::printf("chamber source: mass %.15g of %.15g, <r^2> %.6g m^2 (point source %.6g), L1 outside the chamber %.4f\n", total,
+              quadrant_mass, second_moment, exact_moment, difference / exact_total);
+  // The catalogue's tolerances (mass 1e-12, <r²> and L1 1 %): the chamber's 3 × 3 cells, 3 % of the
+  // final front radius, are a small enough source (0.4 % and 0.6 % were measured).
+  EXPECT_NEAR(total, quadrant_mass, 1e-12 * quadrant_mass);
+  EXPECT_NEAR(second_moment, exact_moment, 0.01 * exact_moment);
+  EXPECT_LT(difference / exact_total, 0.01);
 }
 
 }  // namespace
