@@ -22,6 +22,7 @@ Solver::Solver(ModelSetup setup) : setup_(std::move(setup)) {
   if (setup_.fracture) setup_.mesh = mesh::split_into_fdem_mesh(setup_.mesh, topology);
   build_nodes_and_triangles();
   if (setup_.fracture) joints_ = fracture::make_joint_set(topology, setup_.mesh.x, setup_.mesh.y, *setup_.fracture);
+  build_rankine();
   build_joints();
   build_boundary_conditions();
   build_contact();
@@ -422,7 +423,10 @@ CauchyStress Solver::triangle_stress(std::int32_t triangle) const {
   const auto& n = triangles_[triangle];
   const auto& x = nodes_.x;
   const auto& y = nodes_.y;
-  return triangle_cauchy_stress(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[triangle], lambda_, mu_);
+  if (!rankine_on_)
+    return triangle_cauchy_stress(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[triangle], lambda_, mu_);
+  const DeformationGradient f = deformation_gradient(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[triangle]);
+  return cauchy_stress(f, rankine_elastic_stress(triangle, f));
 }
 
 void Solver::stresses(std::vector<double>& xx, std::vector<double>& yy, std::vector<double>& xy) const {
@@ -448,7 +452,9 @@ double Solver::strain_energy() const {
       const auto& x = nodes_.x;
       const auto& y = nodes_.y;
       const DeformationGradient f = deformation_gradient(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[t]);
-      total += references_[t].area * st_venant_kirchhoff(f, lambda_, mu_).energy_density;
+      const PiolaStress s =
+          rankine_on_ ? rankine_elastic_stress(static_cast<std::int32_t>(t), f) : st_venant_kirchhoff(f, lambda_, mu_);
+      total += references_[t].area * s.energy_density;
     }
     return total;
   });

@@ -188,6 +188,12 @@ public:
 
   /// Cauchy stress of one triangle at the current positions.
   CauchyStress triangle_stress(std::int32_t triangle) const;
+  /// The Rankine softening state of the triangles (fracture.model = rankine), else null.
+  const fracture::RankineSet* rankine() const { return rankine_on_ ? &rankine_ : nullptr; }
+  /// Plastic work of the triangles' Rankine softening so far [J/m] (part of Energies::fracture).
+  double rankine_work() const { return rankine_work_; }
+  /// Triangles per fixed chunk of the triangle loops (core/parallel.hpp).
+  static constexpr std::int64_t triangle_chunk_size = 256;
   /// Cauchy stresses of all triangles (for output), in parallel.
   void stresses(std::vector<double>& xx, std::vector<double>& yy, std::vector<double>& xy) const;
   /// Total strain energy at the current positions [J/m].
@@ -203,6 +209,19 @@ private:
   // A step's shares of work (solver_loops.cpp), run by every thread of the step's region.
   /// Sizes the per-chunk sums and per-thread lists of the shares below (outside the region).
   void prepare_shares();
+  // Rankine softening of the triangles (solver_rankine.cpp).
+  /// The elements' softening state and the joint of each triangle edge; the joints made elastic glue.
+  void build_rankine();
+  /// Like triangle_share, with Rankine plasticity in every triangle; lists the ones that fully
+  /// softened this step (rankine_lists_) and their plastic work per chunk (rankine_work_sums_).
+  template <bool damped>
+  void rankine_share();
+  /// After the region: releases the joint along the crack of each triangle that fully softened
+  /// (as breaks of mode I); returns the energy dissipated this step (softening and the released
+  /// joints' penalty energy) [J/m].
+  double release_rankine_cracks(std::int64_t step, double time);
+  /// S of the elastic strain E − E_p of a Rankine triangle at F.
+  PiolaStress rankine_elastic_stress(std::int32_t triangle, const DeformationGradient& f) const;
   /// Forces of this thread's block of triangle chunks into their slots; energies into triangle_sums_.
   template <bool damped, bool owned>
   void triangle_share();
@@ -299,6 +318,12 @@ private:
   /// Inserts `faces` as handover pairs and `corners` as fresh ones (the faces win a duplicate).
   void insert_freed_pairs(std::vector<contact::TrianglePair>& faces, const std::vector<contact::TrianglePair>& corners);
   std::vector<double> viscosity_;  ///< η per triangle when damped [Pa s]
+  bool rankine_on_ = false;
+  fracture::RankineSet rankine_;
+  std::vector<std::array<std::int32_t, 3>> edge_joint_;  ///< Rankine: joint on edge k = (corner k, k+1), −1 none
+  std::vector<std::vector<std::int32_t>> rankine_lists_;  ///< per thread: triangles fully softened this step (scratch)
+  std::vector<double> rankine_work_sums_;                 ///< per fixed chunk: softening work this step (scratch)
+  double rankine_work_ = 0.0;                             ///< softening work to t^n [J/m]
 
   // Force slots, 3 per triangle then 4 per joint, both corner-major (corner k of triangle t at
   // kT + t, of joint j at 3T + kJ + j), and the node → slot gather table.

@@ -32,7 +32,8 @@ std::uint64_t model_fingerprint(const NodeArrays& nodes, const std::vector<std::
 //    body_forces_ (the last step's reactions); static_forces_, static_force_scale_ (set by the
 //    in-situ stage, which a resumed run does not repeat); relaxing_, mass_damping_rate_,
 //    mass_scale_, unscaled_mass_; load_gas_pressure_, joint_volume_ (rewritten by every step's
-//    update_gas, saved anyway: small); joints_.state, damaged, broken, breaks; contact_active_,
+//    update_gas, saved anyway: small); joints_.state, damaged, broken, breaks; the Rankine state
+//    (rankine_: plastic strains, κ, branches, separation flags; rankine_work_); contact_active_,
 //    motion_checked_, contact_moved_; the contact search (pair list, friction and energy-offset history,
 //    positions at the last search, search count, validity; contact_search_checkpoint.cpp); the
 //    contact energies (cumulative friction and the last call's values); the gas model's state.
@@ -156,6 +157,18 @@ void Solver::save_state(core::CheckpointWriter& writer) const {
     gas_->save_state(writer);
     writer.end_section();
   }
+
+  if (rankine_on_) {
+    writer.begin_section("fdem.rankine");
+    writer.write(rankine_.plastic00);
+    writer.write(rankine_.plastic01);
+    writer.write(rankine_.plastic11);
+    writer.write(rankine_.kappa);
+    writer.write(rankine_.branch);
+    writer.write(rankine_.separated);
+    writer.write(rankine_work_);
+    writer.end_section();
+  }
 }
 
 void Solver::load_state(core::CheckpointReader& reader) {
@@ -272,6 +285,19 @@ void Solver::load_state(core::CheckpointReader& reader) {
   if (gas_) {
     reader.expect_section("fdem.gas");
     gas_->load_state(reader);
+    reader.end_section();
+  }
+
+  if (rankine_on_) {
+    const std::size_t count = triangles_.size();
+    reader.expect_section("fdem.rankine");
+    reader.read(rankine_.plastic00, count, "Rankine plastic strain xx");
+    reader.read(rankine_.plastic01, count, "Rankine plastic strain xy");
+    reader.read(rankine_.plastic11, count, "Rankine plastic strain yy");
+    reader.read(rankine_.kappa, count, "Rankine kappa");
+    reader.read(rankine_.branch, count, "Rankine softening branches");
+    reader.read(rankine_.separated, count, "Rankine separation flags");
+    reader.read(rankine_work_, "Rankine softening work");
     reader.end_section();
   }
 }

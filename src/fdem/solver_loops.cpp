@@ -24,7 +24,7 @@ namespace {
 /// Triangles, joints and nodes per chunk of the deterministic loops: the sums are grouped by these
 /// fixed chunks, never by thread. Small enough to balance many threads, large enough that the
 /// per-chunk cost (a call, the vector loop's tail) is lost in the chunk's work.
-constexpr std::int64_t triangle_chunk = 256;
+constexpr std::int64_t triangle_chunk = Solver::triangle_chunk_size;
 constexpr std::int64_t joint_chunk = 256;
 
 /// The arrays of the triangle pass.
@@ -132,6 +132,10 @@ void Solver::prepare_shares() {
   joint_fast_stored_.assign(joint_chunks, 0.0);
   joint_slow_sums_.assign(joint_chunks, {});
   joint_slow_lists_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  if (rankine_on_) {
+    rankine_work_sums_.assign(triangle_sums_.size(), 0.0);
+    rankine_lists_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  }
   thread_flags_.assign(static_cast<std::size_t>(omp_get_max_threads()), ThreadFlags{});
 }
 

@@ -56,7 +56,9 @@ bool Solver::force_region(double dt, bool with_contact) {
   {
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
     const bool first = thread == 0;  // only the first thread keeps the phase times
-    if (damped)
+    if (rankine_on_)
+      damped ? rankine_share<true>() : rankine_share<false>();
+    else if (damped)
       owned_nodes_ ? triangle_share<true, true>() : triangle_share<true, false>();
     else
       owned_nodes_ ? triangle_share<false, true>() : triangle_share<false, false>();
@@ -109,6 +111,7 @@ void Solver::step() {
 
   const std::size_t breaks_before = joints_.breaks.size();
   if (!joints_.nodes.empty()) joint_dissipated_ += record_joint_breaks(step_count_, time_);
+  if (rankine_on_) joint_dissipated_ += release_rankine_cracks(step_count_, time_);
   lap(phase_times_.joints);
   if (contact_search_ && !contact_search_->pair_list().pairs.empty()) {
     contact_forces_.finish();

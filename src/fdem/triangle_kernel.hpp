@@ -119,14 +119,19 @@ struct CauchyStress {
   double xx, yy, xy;
 };
 
+/// Cauchy stress σ = F S Fᵀ / det F of second Piola–Kirchhoff stress S at F.
+inline CauchyStress cauchy_stress(const DeformationGradient& f, const PiolaStress& s) {
+  const FirstPiola p = first_piola(f, s);
+  const double inverse_jacobian = 1.0 / (f.f00 * f.f11 - f.f01 * f.f10);
+  return {(p.p00 * f.f00 + p.p01 * f.f01) * inverse_jacobian, (p.p10 * f.f10 + p.p11 * f.f11) * inverse_jacobian,
+          (p.p00 * f.f10 + p.p01 * f.f11) * inverse_jacobian};
+}
+
 /// Cauchy stress σ = P Fᵀ / det F of a triangle.
 inline CauchyStress triangle_cauchy_stress(double x0, double y0, double x1, double y1, double x2, double y2,
                                            const TriangleReference& r, double lambda, double mu) {
   const DeformationGradient f = deformation_gradient(x0, y0, x1, y1, x2, y2, r);
-  const FirstPiola p = first_piola(f, st_venant_kirchhoff(f, lambda, mu));
-  const double inverse_jacobian = 1.0 / (f.f00 * f.f11 - f.f01 * f.f10);
-  return {(p.p00 * f.f00 + p.p01 * f.f01) * inverse_jacobian, (p.p10 * f.f10 + p.p11 * f.f11) * inverse_jacobian,
-          (p.p00 * f.f10 + p.p01 * f.f11) * inverse_jacobian};
+  return cauchy_stress(f, st_venant_kirchhoff(f, lambda, mu));
 }
 
 /// Reference data of a triangle from its initial node positions (counter-clockwise).

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fracture/cohesive_law.hpp"
+#include "fracture/rankine.hpp"
 #include "mesh/joint_insertion.hpp"
 
 namespace brisance::fracture {
@@ -23,8 +24,16 @@ struct BreakRecord {
   FractureMode mode;
 };
 
+/// Where cracks form: in the joints by their cohesive law (Munjiza's FDEM, seed 001), or in the
+/// triangles by Rankine softening, the joints then being elastic glue that an element releases
+/// when it has fully softened (seed 000; fracture/rankine.hpp).
+enum class FractureModel : std::uint8_t { cohesive, rankine };
+inline constexpr std::string_view fracture_model_names[] = {"cohesive", "rankine"};
+
 /// Parameters of the fracture model as a scenario gives them.
 struct FractureParameters {
+  FractureModel model = FractureModel::cohesive;
+  RankineParameters rankine;  ///< model = rankine
   CohesiveConstants constants;
   JointStrength strength;           ///< mean strength
   double strength_variation = 0.0;  ///< coefficient of variation of f_t and c (normal, clipped)

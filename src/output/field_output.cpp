@@ -61,6 +61,13 @@ void write_state_vtu(const fdem::Solver& solver, const std::filesystem::path& fi
     fragment.assign(fragments.triangle_fragment.begin(), fragments.triangle_fragment.end());
     cell_data.push_back({"fragment", 1, fragment});
   }
+  // Rankine softening: κ/κ_u of each triangle (0 intact, 1 a fully open crack).
+  std::vector<double> softening;
+  if (const fracture::RankineSet* rankine = solver.rankine()) {
+    softening.resize(triangle_count);
+    for (std::size_t t = 0; t < triangle_count; ++t) softening[t] = rankine->damage(t);
+    cell_data.push_back({"softening", 1, softening});
+  }
   // Points are the reference positions; ParaView's "Warp By Vector" on displacement shows the motion.
   write_vtu(file, {nodes.x0, nodes.y0, connectivity, 3, VtkCellType::triangle},
             {{"displacement", 3, displacement}, {"velocity", 3, velocity}}, cell_data, solver.time());

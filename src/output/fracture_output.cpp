@@ -81,13 +81,36 @@ nlohmann::json fracture_summary(const fdem::Solver& solver) {
   double work_opening = 0.0, work_slip = 0.0;
   for (const fracture::CohesiveState& point : joints.state) work_opening += point.work_opening, work_slip += point.work_slip;
   const double dissipated = solver.energies().fracture;
-  return {{"joints", joints.size()},
+  nlohmann::json rankine = nullptr;
+  if (const fracture::RankineSet* set = solver.rankine()) {
+    // Seed 000's model: the triangles' softening is mode I work; the joints never soften.
+    std::int64_t softening = 0, open = 0, separated = 0, reduced = 0;
+    for (std::size_t t = 0; t < set->size(); ++t) {
+      const double damage = set->damage(t);
+      softening += damage > 0.0 && damage < 1.0;
+      open += damage >= 1.0;
+      separated += set->separated[t];
+      reduced += set->branch[t].ultimate > 0.0 && set->branch[t].strength < set->strength[t];
+    }
+    work_opening += solver.rankine_work();
+    rankine = {{"softening_elements", softening},
+               {"open_elements", open},
+               {"separated_elements", separated},
+               {"strength_reduced_elements", reduced},
+               {"softening_work", solver.rankine_work()},
+               {"characteristic_length", fracture::characteristic_length_names[static_cast<int>(set->length)]}};
+  }
+  nlohmann::json result = {
+          {"model", solver.rankine() ? "rankine" : "cohesive"},
+          {"joints", joints.size()},
           {"broken_joints", joints.breaks.size()},
           {"broken_by_mode", {{"I", by_mode[1]}, {"II", by_mode[2]}, {"mixed", by_mode[3]}}},
           {"crack_length", crack_length},
           {"last_break_time", joints.breaks.empty() ? 0.0 : joints.breaks.back().time},
           {"dissipated_energy", dissipated},
           {"dissipated_by_mode", {{"I", work_opening}, {"II", work_slip}, {"at_break", dissipated - work_opening - work_slip}}}};
+  if (!rankine.is_null()) result["rankine"] = rankine;
+  return result;
 }
 
 }  // namespace brisance::output

@@ -272,11 +272,26 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   if (fractures) {
     const Section f = document.section("fracture");
     fracture::FractureParameters parameters;
-    parameters.strength = {positive(f, "tensile_strength"), positive(f, "cohesion"), std::tan(f.number("friction_angle"))};
-    if (!(f.number("friction_angle") >= 0.0 && f.number("friction_angle") < M_PI / 2))
-      f.fail("friction_angle", "'friction_angle' must lie in [0, 90) degrees");
-    parameters.constants.fracture_energy_mode_i = positive(f, "fracture_energy_mode_i");
-    parameters.constants.fracture_energy_mode_ii = positive(f, "fracture_energy_mode_ii");
+    if (f.string("model") == "rankine") {
+      // Seed 000: cracks form in the triangles; the joints are elastic glue until one is released.
+      parameters.model = fracture::FractureModel::rankine;
+      parameters.rankine.tensile_strength = positive(f, "tensile_strength");
+      parameters.rankine.fracture_energy = positive(f, "fracture_energy_mode_i");
+      parameters.rankine.length = f.string("characteristic_length") == "sqrt_area" ? fracture::CharacteristicLength::sqrt_area
+                                                                                  : fracture::CharacteristicLength::projected;
+      parameters.strength = {parameters.rankine.tensile_strength, parameters.rankine.tensile_strength, 0.0};
+      parameters.constants.fracture_energy_mode_i = parameters.constants.fracture_energy_mode_ii =
+          parameters.rankine.fracture_energy;
+      for (const char* key : {"cohesion", "friction_angle", "fracture_energy_mode_ii", "softening"})
+        if (f.has(key)) scenario.ignored.push_back(std::string("fracture.") + key);
+    } else {
+      parameters.strength = {positive(f, "tensile_strength"), positive(f, "cohesion"), std::tan(f.number("friction_angle"))};
+      if (!(f.number("friction_angle") >= 0.0 && f.number("friction_angle") < M_PI / 2))
+        f.fail("friction_angle", "'friction_angle' must lie in [0, 90) degrees");
+      parameters.constants.fracture_energy_mode_i = positive(f, "fracture_energy_mode_i");
+      parameters.constants.fracture_energy_mode_ii = positive(f, "fracture_energy_mode_ii");
+      if (f.has("characteristic_length")) scenario.ignored.push_back("fracture.characteristic_length");
+    }
     parameters.constants.normal_penalty = positive(f, "joint_normal_penalty");
     parameters.constants.shear_penalty = positive(f, "joint_shear_penalty");
     parameters.constants.curve =

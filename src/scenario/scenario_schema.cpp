@@ -6,6 +6,7 @@
 #include "explosive/chapman_jouguet.hpp"
 #include "explosive/pressure_history.hpp"
 #include "fdem/model_setup.hpp"
+#include "fracture/joint_set.hpp"
 #include "fracture/softening.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_joints.hpp"
@@ -137,7 +138,18 @@ ParameterSchema make_schema() {
              "true",
              "cohesive joints between all triangles (Munjiza FDEM); without a [fracture] table the rock is a continuum",
              {}});
-  number("fracture.tensile_strength", D::pressure, std::nullopt, "joint tensile strength f_t");
+  text("fracture.model", "cohesive",
+       "where cracks form: cohesive (in the joints between triangles, by their mode I/II cohesive law; Munjiza FDEM, "
+       "seed 001) or rankine (in the triangles, by Rankine softening plasticity regularised by the element length, the "
+       "joints being elastic glue that a fully softened triangle releases along its crack; seed 000 eq. 2.1; reads "
+       "tensile_strength and fracture_energy_mode_i as f_t and G_f)",
+       {std::begin(fracture::fracture_model_names), std::end(fracture::fracture_model_names)});
+  text("fracture.characteristic_length", "projected",
+       "model = rankine: the length l_c of the softening modulus H = f_t^2 l_c/(2 G_f): projected (the triangle's "
+       "extent along the principal stress direction at onset, Oliver 1989: a crack one element wide dissipates G_f per "
+       "length on any mesh) or sqrt_area (seed 000's sqrt(A))",
+       {std::begin(fracture::characteristic_length_names), std::end(fracture::characteristic_length_names)});
+  number("fracture.tensile_strength", D::pressure, std::nullopt, "joint tensile strength f_t (model = rankine: the rock's)");
   number("fracture.cohesion", D::pressure, std::nullopt, "joint cohesion c (shear strength c + sigma_n tan(phi))");
   number("fracture.friction_angle", D::angle, std::nullopt, "joint internal friction angle phi (plain numbers are degrees)");
   number("fracture.fracture_energy_mode_i", D::energy_per_area, std::nullopt, "mode I fracture energy G_I");
