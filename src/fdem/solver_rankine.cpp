@@ -140,10 +140,16 @@ double Solver::release_rankine_cracks(std::int64_t step, double time) {
   // the element's edge closest to that plane (largest |n_edge · n_p|) is where it separates. When
   // that edge is a free surface or was released already (by the neighbour across it), the crack
   // reaches it there and nothing more is released.
+  //
+  // A crack pressed shut stays glued until it opens: releasing its joint under compression would
+  // only swap the glue's penalty energy (large under the shock's GPa) for the softer contact's,
+  // booking the difference as fracture work, and the fully softened triangle already carries no
+  // tension. The triangle is listed again every step until its joint opens.
   std::vector<std::int32_t> released;
+  const double* x = nodes_.x.data();
+  const double* y = nodes_.y.data();
   for (const std::vector<std::int32_t>& list : rankine_lists_)
     for (const std::int32_t t : list) {
-      rankine_.separated[t] = 1;
       const fracture::Principal p = fracture::principal(rankine_.plastic00[t], rankine_.plastic01[t], rankine_.plastic11[t]);
       const auto& n = triangles_[t];
       int best = 0;
@@ -154,7 +160,15 @@ double Solver::release_rankine_cracks(std::int64_t step, double time) {
         if (alignment > best_alignment) best_alignment = alignment, best = k;
       }
       const std::int32_t j = edge_joint_[t][best];
-      if (j >= 0 && !joints_.broken[j]) released.push_back(j);
+      if (j >= 0 && !joints_.broken[j]) {
+        const auto& m = joints_.nodes[j];
+        const fracture::JointFrame frame = fracture::joint_frame(x, y, m);
+        double opening = 0.0;
+        for (int end = 0; end < 2; ++end) opening += (x[m[2 + end]] - x[m[end]]) * frame.nx + (y[m[2 + end]] - y[m[end]]) * frame.ny;
+        if (opening < 0.0) continue;
+        released.push_back(j);
+      }
+      rankine_.separated[t] = 1;
     }
   std::sort(released.begin(), released.end());
   released.erase(std::unique(released.begin(), released.end()), released.end());

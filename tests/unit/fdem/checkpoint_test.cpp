@@ -55,6 +55,8 @@ struct RunState {
   std::vector<double> x, y, vx, vy, mass;
   std::vector<fracture::CohesiveState> joint_state;
   std::vector<std::uint8_t> broken, damaged;
+  std::vector<double> rankine_kappa, rankine_plastic;  ///< κ and E_p (xx, xy, yy) of Rankine triangles
+  double rankine_work = 0.0;
   std::vector<std::int32_t> break_joints;
   std::vector<std::int64_t> break_steps;
   std::vector<double> break_times;
@@ -86,6 +88,12 @@ void record(const Solver& solver, RunState& state) {
   state.x = nodes.x, state.y = nodes.y, state.vx = nodes.vx, state.vy = nodes.vy, state.mass = nodes.mass;
   const fracture::JointSet& joints = solver.joints();
   state.joint_state = joints.state, state.broken = joints.broken, state.damaged = joints.damaged;
+  if (const fracture::RankineSet* rankine = solver.rankine()) {
+    state.rankine_kappa = rankine->kappa;
+    for (const auto* part : {&rankine->plastic00, &rankine->plastic01, &rankine->plastic11})
+      state.rankine_plastic.insert(state.rankine_plastic.end(), part->begin(), part->end());
+    state.rankine_work = solver.rankine_work();
+  }
   for (const fracture::BreakRecord& record : joints.breaks) {
     state.break_joints.push_back(record.joint);
     state.break_steps.push_back(record.step);
@@ -119,6 +127,9 @@ void expect_identical(const RunState& one, const RunState& other) {
   EXPECT_TRUE(same_bits(one.joint_state, other.joint_state));
   EXPECT_EQ(one.broken, other.broken);
   EXPECT_EQ(one.damaged, other.damaged);
+  EXPECT_TRUE(same_bits(one.rankine_kappa, other.rankine_kappa));
+  EXPECT_TRUE(same_bits(one.rankine_plastic, other.rankine_plastic));
+  EXPECT_EQ(std::memcmp(&one.rankine_work, &other.rankine_work, sizeof(double)), 0);
   EXPECT_EQ(one.break_joints, other.break_joints);
   EXPECT_EQ(one.break_steps, other.break_steps);
   EXPECT_TRUE(same_bits(one.break_times, other.break_times));
@@ -231,6 +242,28 @@ TEST(Checkpoint, BlastDiscResumesBitIdentically) {
     SCOPED_TRACE("restored into a stepped solver");
     expect_identical(expected, resumed_stepped);
   }
+}
+
+TEST(Checkpoint, RankineBlastDiscResumesBitIdentically) {
+  // Seed 000's softening triangles carry their plastic strains, κ, branches and separation flags.
+  constexpr int saved_at = 300, more = 200;
+  Solver reference(blast_disc(true));
+  reference.set_time_step(0.5 * reference.stable_time_step().critical);
+  advance(reference, saved_at);
+  ASSERT_GT(reference.rankine_work(), 0.0) << "triangles should have softened before the checkpoint";
+  const std::size_t breaks_at_save = reference.joints().breaks.size();
+  const std::string bytes = save(reference);
+  RunState expected;
+  advance(reference, more, &expected);
+  record(reference, expected);
+  EXPECT_GT(expected.break_joints.size(), breaks_at_save) << "joints should go on being released after the checkpoint";
+  Solver restored(blast_disc(true));
+  load(restored, bytes);
+  EXPECT_TRUE(save(restored) == bytes);
+  RunState resumed;
+  advance(restored, more, &resumed);
+  record(restored, resumed);
+  expect_identical(expected, resumed);
 }
 
 TEST(Checkpoint, RelaxationWithScaledMassesResumesBitIdentically) {

@@ -27,6 +27,8 @@ struct RunState {
   std::vector<double> x, y, vx, vy;
   std::vector<fracture::CohesiveState> joint_state;
   std::vector<std::uint8_t> broken, damaged;
+  std::vector<double> rankine_kappa, rankine_plastic;  ///< κ and E_p (xx, xy, yy) of Rankine triangles
+  double rankine_work = 0.0;
   std::vector<std::int32_t> break_joints;
   std::vector<std::int64_t> break_steps;
   std::vector<contact::TrianglePair> pairs;
@@ -38,9 +40,9 @@ struct RunState {
   std::int64_t searches = 0;
 };
 
-RunState run(int threads, int steps) {
+RunState run(int threads, int steps, bool rankine_triangles = false) {
   omp_set_num_threads(threads);
-  Solver solver(blast_disc());
+  Solver solver(blast_disc(rankine_triangles));
   solver.set_time_step(0.5 * solver.stable_time_step().critical);
   RunState state;
   for (int step = 0; step < steps; ++step) {
@@ -58,6 +60,12 @@ RunState run(int threads, int steps) {
   state.x = nodes.x, state.y = nodes.y, state.vx = nodes.vx, state.vy = nodes.vy;
   const fracture::JointSet& joints = solver.joints();
   state.joint_state = joints.state, state.broken = joints.broken, state.damaged = joints.damaged;
+  if (const fracture::RankineSet* rankine = solver.rankine()) {
+    state.rankine_kappa = rankine->kappa;
+    for (const auto* part : {&rankine->plastic00, &rankine->plastic01, &rankine->plastic11})
+      state.rankine_plastic.insert(state.rankine_plastic.end(), part->begin(), part->end());
+    state.rankine_work = solver.rankine_work();
+  }
   for (const fracture::BreakRecord& record : joints.breaks) {
     state.break_joints.push_back(record.joint);
     state.break_steps.push_back(record.step);
@@ -85,6 +93,9 @@ void expect_identical(const RunState& one, const RunState& other) {
   EXPECT_TRUE(same_bits(one.joint_state, other.joint_state));
   EXPECT_EQ(one.broken, other.broken);
   EXPECT_EQ(one.damaged, other.damaged);
+  EXPECT_TRUE(same_bits(one.rankine_kappa, other.rankine_kappa));
+  EXPECT_TRUE(same_bits(one.rankine_plastic, other.rankine_plastic));
+  EXPECT_EQ(std::memcmp(&one.rankine_work, &other.rankine_work, sizeof(double)), 0);
   EXPECT_EQ(one.break_joints, other.break_joints) << "breaks recorded in the same order";
   EXPECT_EQ(one.break_steps, other.break_steps);
   EXPECT_EQ(one.pairs, other.pairs);
@@ -184,6 +195,19 @@ RelaxedPlate relax_plate(int threads) {
   }
   plate.x = nodes.x, plate.y = nodes.y, plate.vx = nodes.vx, plate.vy = nodes.vy;
   return plate;
+}
+
+TEST(ThreadDeterminism, RankineBlastDiscIsBitIdenticalOnOneAndThreeThreads) {
+  // Seed 000's softening triangles: the released joints are listed per thread and sorted, the
+  // softening work is summed per fixed chunk.
+  const int saved = omp_get_max_threads();
+  constexpr int steps = 600;
+  const RunState one = run(1, steps, true);
+  const RunState three = run(3, steps, true);
+  omp_set_num_threads(saved);
+  ASSERT_GT(one.break_joints.size(), 20u) << "triangles should have softened and released joints";
+  ASSERT_GT(one.rankine_work, 0.0);
+  expect_identical(one, three);
 }
 
 TEST(ThreadDeterminism, RelaxationIsBitIdenticalOnOneAndThreeThreads) {
