@@ -320,7 +320,7 @@ private:
   std::vector<double> viscosity_;  ///< η per triangle when damped [Pa s]
   bool rankine_on_ = false;
   fracture::RankineSet rankine_;
-  std::vector<std::array<std::int32_t, 3>> edge_joint_;  ///< Rankine: joint on edge k = (corner k, k+1), −1 none
+  std::vector<std::array<std::int32_t, 3>> edge_joint_;   ///< Rankine: joint on edge k = (corner k, k+1), −1 none
   std::vector<std::vector<std::int32_t>> rankine_lists_;  ///< per thread: triangles fully softened this step (scratch)
   std::vector<double> rankine_work_sums_;                 ///< per fixed chunk: softening work this step (scratch)
   double rankine_work_ = 0.0;                             ///< softening work to t^n [J/m]

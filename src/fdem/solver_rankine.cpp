@@ -17,7 +17,8 @@ void Solver::build_rankine() {
   rankine_on_ = true;
   const fracture::FractureParameters& parameters = *setup_.fracture;
   if (!parameters.joint_strength_factor.empty())
-    throw InputError("fracture: model = \"rankine\" does not take weak joint sets yet (their joints would need the cohesive law)");
+    throw InputError(
+        "fracture: model = \"rankine\" does not take weak joint sets yet (their joints would need the cohesive law)");
   rankine_ = fracture::make_rankine_set(triangles_.size(), parameters.rankine, parameters.strength_variation, parameters.seed);
   // The joints are elastic glue: strengths no traction reaches, so that the vectorised fast pass
   // takes every one of them, always (a finite number: the summary and checkpoints stay finite).
@@ -108,8 +109,8 @@ void Solver::rankine_share() {
       double viscous_power = 0.0;
       if constexpr (damped) {
         // The viscous stress of damped_triangle_forces, on the Green strain rate.
-        const DeformationGradient rate = deformation_gradient(nodes_.vx[n[0]], nodes_.vy[n[0]], nodes_.vx[n[1]],
-                                                              nodes_.vy[n[1]], nodes_.vx[n[2]], nodes_.vy[n[2]], r);
+        const DeformationGradient rate = deformation_gradient(nodes_.vx[n[0]], nodes_.vy[n[0]], nodes_.vx[n[1]], nodes_.vy[n[1]],
+                                                              nodes_.vx[n[2]], nodes_.vy[n[2]], r);
         const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
         const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
         const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
@@ -164,7 +165,8 @@ double Solver::release_rankine_cracks(std::int64_t step, double time) {
         const auto& m = joints_.nodes[j];
         const fracture::JointFrame frame = fracture::joint_frame(x, y, m);
         double opening = 0.0;
-        for (int end = 0; end < 2; ++end) opening += (x[m[2 + end]] - x[m[end]]) * frame.nx + (y[m[2 + end]] - y[m[end]]) * frame.ny;
+        for (int end = 0; end < 2; ++end)
+          opening += (x[m[2 + end]] - x[m[end]]) * frame.nx + (y[m[2 + end]] - y[m[end]]) * frame.ny;
         if (opening < 0.0) continue;
         released.push_back(j);
       }

@@ -32,8 +32,8 @@ RankineSet make_rankine_set(std::size_t count, const RankineParameters& paramete
   }
   if (!parameters.element_strength_factor.empty()) {
     if (parameters.element_strength_factor.size() != count)
-      throw InputError(
-          fmt::format("fracture: {} element strength factors for {} triangles", parameters.element_strength_factor.size(), count));
+      throw InputError(fmt::format("fracture: {} element strength factors for {} triangles",
+                                   parameters.element_strength_factor.size(), count));
     for (std::size_t t = 0; t < count; ++t) {
       const double factor = parameters.element_strength_factor[t];
       if (!(factor >= 0.0 && std::isfinite(factor)))

@@ -101,14 +101,14 @@ nlohmann::json fracture_summary(const fdem::Solver& solver) {
                {"characteristic_length", fracture::characteristic_length_names[static_cast<int>(set->length)]}};
   }
   nlohmann::json result = {
-          {"model", solver.rankine() ? "rankine" : "cohesive"},
-          {"joints", joints.size()},
-          {"broken_joints", joints.breaks.size()},
-          {"broken_by_mode", {{"I", by_mode[1]}, {"II", by_mode[2]}, {"mixed", by_mode[3]}}},
-          {"crack_length", crack_length},
-          {"last_break_time", joints.breaks.empty() ? 0.0 : joints.breaks.back().time},
-          {"dissipated_energy", dissipated},
-          {"dissipated_by_mode", {{"I", work_opening}, {"II", work_slip}, {"at_break", dissipated - work_opening - work_slip}}}};
+      {"model", solver.rankine() ? "rankine" : "cohesive"},
+      {"joints", joints.size()},
+      {"broken_joints", joints.breaks.size()},
+      {"broken_by_mode", {{"I", by_mode[1]}, {"II", by_mode[2]}, {"mixed", by_mode[3]}}},
+      {"crack_length", crack_length},
+      {"last_break_time", joints.breaks.empty() ? 0.0 : joints.breaks.back().time},
+      {"dissipated_energy", dissipated},
+      {"dissipated_by_mode", {{"I", work_opening}, {"II", work_slip}, {"at_break", dissipated - work_opening - work_slip}}}};
   if (!rankine.is_null()) result["rankine"] = rankine;
   return result;
 }

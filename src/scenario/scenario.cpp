@@ -278,7 +278,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
       parameters.rankine.tensile_strength = positive(f, "tensile_strength");
       parameters.rankine.fracture_energy = positive(f, "fracture_energy_mode_i");
       parameters.rankine.length = f.string("characteristic_length") == "sqrt_area" ? fracture::CharacteristicLength::sqrt_area
-                                                                                  : fracture::CharacteristicLength::projected;
+                                                                                   : fracture::CharacteristicLength::projected;
       parameters.strength = {parameters.rankine.tensile_strength, parameters.rankine.tensile_strength, 0.0};
       parameters.constants.fracture_energy_mode_i = parameters.constants.fracture_energy_mode_ii =
           parameters.rankine.fracture_energy;

@@ -97,9 +97,10 @@ TEST(RankineRun, BlastGrowsTensileCracksFromSoftenedTriangles) {
   const fracture::JointSet& joints = b.solver.joints();
   std::size_t open = 0;
   for (std::size_t t = 0; t < rankine->size(); ++t) open += rankine->damage(t) >= 1.0;
-  std::printf("rankine blast: %zu joints released, %zu triangles open, softening work %.4g J/m, fracture %.4g J/m, "
-              "balance error %.2e of the work\n",
-              joints.breaks.size(), open, b.solver.rankine_work(), b.solver.energies().fracture, balance);
+  std::printf(
+      "rankine blast: %zu joints released, %zu triangles open, softening work %.4g J/m, fracture %.4g J/m, "
+      "balance error %.2e of the work\n",
+      joints.breaks.size(), open, b.solver.rankine_work(), b.solver.energies().fracture, balance);
   ASSERT_GT(joints.breaks.size(), 20u);
   // Every released joint borders a fully softened triangle, and every break is mode I.
   for (const fracture::BreakRecord& record : joints.breaks) {

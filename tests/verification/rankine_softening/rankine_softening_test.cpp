@@ -29,11 +29,11 @@ constexpr double strength = 1e6, fracture_energy = 100.0, weak = 0.98;
 constexpr double speed = 0.005;  // relative speed of the platens [m/s]
 
 struct StripResult {
-  double peak_stress = 0.0;           ///< largest F/W [Pa]
-  double elastic_compliance = 0.0;    ///< δ/σ before the peak [m/Pa]
-  double half_elongation = 0.0;       ///< δ where σ has fallen to f_e/2 after the peak [m]
-  double softening_work = 0.0;        ///< [J/m]
-  double final_stress = 0.0;          ///< F/W at the end [Pa]
+  double peak_stress = 0.0;             ///< largest F/W [Pa]
+  double elastic_compliance = 0.0;      ///< δ/σ before the peak [m/Pa]
+  double half_elongation = 0.0;         ///< δ where σ has fallen to f_e/2 after the peak [m]
+  double softening_work = 0.0;          ///< [J/m]
+  double final_stress = 0.0;            ///< F/W at the end [Pa]
   std::size_t separated = 0, band = 0;  ///< separated triangles, triangles in the weak column
   double balance = 0.0, external = 0.0;
   double cell = 0.0;  ///< h [m]
@@ -126,10 +126,11 @@ TEST_P(RankineStrip, CrackDissipatesFractureEnergyTimesWidthAndFollowsTheSofteni
   EXPECT_LT(std::abs(r.final_stress), 0.01 * f);
   EXPECT_GE(r.separated, r.band / 2);
   EXPECT_LT(std::abs(r.balance), 0.01 * r.external);
-  std::printf("[ rankine strip ] %d across (h = %.2f mm): peak %.4f MPa, work %.3f J/m (G_f W %.1f), "
-              "delta at f/2 %.2f um (closed form %.2f), separated %zu/%zu, balance %.2e of %.3f J/m\n",
-              GetParam(), 1e3 * r.cell, 1e-6 * r.peak_stress, r.softening_work, fracture_energy * width,
-              1e6 * r.half_elongation, 1e6 * expected, r.separated, r.band, r.balance, r.external);
+  std::printf(
+      "[ rankine strip ] %d across (h = %.2f mm): peak %.4f MPa, work %.3f J/m (G_f W %.1f), "
+      "delta at f/2 %.2f um (closed form %.2f), separated %zu/%zu, balance %.2e of %.3f J/m\n",
+      GetParam(), 1e3 * r.cell, 1e-6 * r.peak_stress, r.softening_work, fracture_energy * width, 1e6 * r.half_elongation,
+      1e6 * expected, r.separated, r.band, r.balance, r.external);
 }
 
 INSTANTIATE_TEST_SUITE_P(ElementSizes, RankineStrip, ::testing::Values(4, 8, 16));
