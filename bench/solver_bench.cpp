@@ -83,6 +83,21 @@ void Plate20kJoints(benchmark::State& state) {
 }
 BENCHMARK(Plate20kJoints)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
+/// The jointed plate with seed 000's cracking instead: Rankine softening in every triangle
+/// (f_t 6 MPa, G_f 200 J/m²) and the joints as elastic glue. Before anything softens this times
+/// the Rankine kernel (a principal-stress check per triangle, not vectorised) against the
+/// cohesive model's vectorised triangle pass.
+void Plate20kRankine(benchmark::State& state) {
+  static fdem::Solver solver = [] {
+    fdem::ModelSetup setup = jointed_plate_setup();
+    setup.fracture->model = fracture::FractureModel::rankine;
+    setup.fracture->rankine = {6e6, 200.0, fracture::CharacteristicLength::projected, {}};
+    return fdem::Solver(std::move(setup));
+  }();
+  run_steps(state, solver);
+}
+BENCHMARK(Plate20kRankine)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 /// A blasthole disc of about 9,000 triangles (0.6 m across, 100 mm hole) with seed 001's joints,
 /// contact and damping, stepped through the seed 001 pulse until about 2,700 joints have broken;
 /// the benchmark then times steps of the fragmented state, with contact active.
