@@ -323,6 +323,7 @@ private:
   std::vector<std::array<std::int32_t, 3>> edge_joint_;   ///< Rankine: joint on edge k = (corner k, k+1), −1 none
   std::vector<std::vector<std::int32_t>> rankine_lists_;  ///< per thread: triangles fully softened this step (scratch)
   std::vector<double> rankine_work_sums_;                 ///< per fixed chunk: softening work this step (scratch)
+  std::vector<std::uint8_t> rankine_slow_;                ///< per triangle: yields this step (scratch)
   double rankine_work_ = 0.0;                             ///< softening work to t^n [J/m]
 
   // Force slots, 3 per triangle then 4 per joint, both corner-major (corner k of triangle t at

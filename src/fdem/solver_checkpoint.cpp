@@ -299,6 +299,10 @@ void Solver::load_state(core::CheckpointReader& reader) {
     reader.read(rankine_.separated, count, "Rankine separation flags");
     reader.read(rankine_work_, "Rankine softening work");
     reader.end_section();
+    // Each triangle's yield threshold follows from its branch and κ (or its strength before onset).
+    for (std::size_t t = 0; t < count; ++t)
+      rankine_.threshold[t] =
+          rankine_.branch[t].ultimate > 0.0 ? rankine_.branch[t].yield(rankine_.kappa[t]) : rankine_.strength[t];
   }
 }
 

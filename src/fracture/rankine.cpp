@@ -42,6 +42,7 @@ RankineSet make_rankine_set(std::size_t count, const RankineParameters& paramete
     }
   }
   for (std::size_t t = 0; t < count; ++t) set.branch[t].strength = set.strength[t];
+  set.threshold = set.strength;
   return set;
 }
 

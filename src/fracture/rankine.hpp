@@ -144,9 +144,11 @@ struct RankineSet {
   std::vector<double> plastic00, plastic01, plastic11;  ///< E_p (reference frame) [-]
   std::vector<double> kappa;                            ///< κ [-]
   std::vector<double> strength;                         ///< f_t of each element before onset [Pa]
-  std::vector<SofteningBranch> branch;                  ///< set at the onset of softening (ultimate 0 before)
-  std::vector<std::uint8_t> separated;                  ///< its crack's joint has been released
-  double fracture_energy = 0.0;                         ///< G_f [J/m²]
+  /// σ_t(κ) of each element, f_t before onset: a trial stress above it yields [Pa].
+  std::vector<double> threshold;
+  std::vector<SofteningBranch> branch;  ///< set at the onset of softening (ultimate 0 before)
+  std::vector<std::uint8_t> separated;  ///< its crack's joint has been released
+  double fracture_energy = 0.0;         ///< G_f [J/m²]
   CharacteristicLength length = CharacteristicLength::projected;
   std::size_t size() const { return kappa.size(); }
   /// Damage κ/κ_u ∈ [0, 1] of element t (0 before onset).
