@@ -134,13 +134,7 @@ std::array<double, 2> rankine_fast_pass(const RankineArrays& a, double lambda, d
     double viscous_power = 0.0;
     if constexpr (damped) {
       const DeformationGradient rate = deformation_gradient(vx[n0], vy[n0], vx[n1], vy[n1], vx[n2], vy[n2], r);
-      const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
-      const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
-      const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
-      viscous_power = -r.area * viscosity[t] * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
-      s.s00 += viscosity[t] * rate00;
-      s.s11 += viscosity[t] * rate11;
-      s.s01 += viscosity[t] * rate01;
+      viscous_power = add_viscous_stress(f, rate, viscosity[t], r.area, s);
     }
     const TriangleForces forces = piola_forces(first_piola(f, s), r, r.area * s.energy_density, viscous_power);
     strain_sum += yields ? 0.0 : forces.energy;
@@ -220,17 +214,9 @@ void Solver::rankine_share() {
       PiolaStress& s = state.stress;
       double viscous_power = 0.0;
       if constexpr (damped) {
-        // The viscous stress of damped_triangle_forces, on the Green strain rate.
         const DeformationGradient rate = deformation_gradient(nodes_.vx[n[0]], nodes_.vy[n[0]], nodes_.vx[n[1]], nodes_.vy[n[1]],
                                                               nodes_.vx[n[2]], nodes_.vy[n[2]], r);
-        const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
-        const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
-        const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
-        const double eta = viscosity_[t];
-        viscous_power = -r.area * eta * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
-        s.s00 += eta * rate00;
-        s.s11 += eta * rate11;
-        s.s01 += eta * rate01;
+        viscous_power = add_viscous_stress(f, rate, viscosity_[t], r.area, s);
       }
       const TriangleForces forces = piola_forces(first_piola(f, s), r, r.area * s.energy_density, viscous_power);
       strain += forces.energy;

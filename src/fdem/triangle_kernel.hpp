@@ -96,21 +96,27 @@ struct TriangleForces {
 /// damping without bound and break the explicit step's stability (it did, in failing UCS samples,
 /// pumping kinetic energy into crushed corners). The energy is the elastic strain energy; the
 /// viscous power is that of the viscous forces on the nodes, −A₀ P_v : Ḟ = −A₀ η Ė : Ė (≤ 0) [W/m].
+/// add_viscous_stress adds η Ė to S (at F, with Ḟ = `rate`) and returns that power for area A₀.
+[[gnu::always_inline]] inline double add_viscous_stress(const DeformationGradient& f, const DeformationGradient& rate,
+                                                        double viscosity, double area, PiolaStress& s) {
+  // Ė = ½ (ḞᵀF + FᵀḞ).
+  const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
+  const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
+  const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
+  s.s00 += viscosity * rate00;
+  s.s11 += viscosity * rate11;
+  s.s01 += viscosity * rate01;
+  return -area * viscosity * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
+}
+
 [[gnu::always_inline]] inline TriangleForces damped_triangle_forces(const CornerVectors& x, const CornerVectors& v,
                                                                     const TriangleReference& r, double lambda, double mu,
                                                                     double viscosity) {
   const DeformationGradient f = deformation_gradient(x.x0, x.y0, x.x1, x.y1, x.x2, x.y2, r);
   const DeformationGradient rate = deformation_gradient(v.x0, v.y0, v.x1, v.y1, v.x2, v.y2, r);
   PiolaStress s = st_venant_kirchhoff(f, lambda, mu);
-  // Ė = ½ (ḞᵀF + FᵀḞ).
-  const double rate00 = f.f00 * rate.f00 + f.f10 * rate.f10;
-  const double rate11 = f.f01 * rate.f01 + f.f11 * rate.f11;
-  const double rate01 = 0.5 * (rate.f00 * f.f01 + rate.f10 * f.f11 + f.f00 * rate.f01 + f.f10 * rate.f11);
-  const double viscous_power = -r.area * viscosity * (rate00 * rate00 + rate11 * rate11 + 2.0 * rate01 * rate01);
   const double energy = r.area * s.energy_density;
-  s.s00 += viscosity * rate00;
-  s.s11 += viscosity * rate11;
-  s.s01 += viscosity * rate01;
+  const double viscous_power = add_viscous_stress(f, rate, viscosity, r.area, s);
   return piola_forces(first_piola(f, s), r, energy, viscous_power);
 }
 
