@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "gas/porous_flow.hpp"
 
+#include "gas/collar_vent.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -125,6 +127,17 @@ void PorousFlow::set_chamber(std::size_t chamber, double hole_volume, const std:
   update_pressures();
 }
 
+void PorousFlow::set_collar_opening(std::size_t chamber, double opening) {
+  if (!(opening >= 0.0) || !std::isfinite(opening))
+    throw std::invalid_argument(fmt::format("porous flow: collar opening {} m of chamber {}", opening, chamber));
+  chambers_.at(chamber).collar_opening = opening;
+}
+
+double PorousFlow::collar_outflow(const Chamber& c) const {
+  if (!(c.collar_opening > 0.0) || !(c.mass > 0.0) || !(c.volume > 0.0)) return 0.0;
+  return c.collar_opening * collar_mass_flux(c.pressure, c.mass / c.volume, gas_.exponent, atmospheric_pressure_);
+}
+
 void PorousFlow::add_chamber_mass(std::size_t chamber, double mass) {
   Chamber& c = chambers_.at(chamber);
   if (!(mass >= 0.0) || !(c.hole_volume > 0.0))
@@ -224,6 +237,10 @@ double PorousFlow::limit_from_conductances() const {
     const double volume = n < count ? void_fraction_[n] * area : chambers_[n - count].volume;
     step = std::min(step, volume * gas_.density(high[n]) / (gas_.exponent * high[n] * sum[n]));
   }
+  // A venting collar empties its chamber at the rate q/M: a step of at most M/q keeps its mass
+  // positive (it is far longer than the cracks' limit: M/q ~ L_column/a, milliseconds).
+  for (const Chamber& c : chambers_)
+    if (const double out = collar_outflow(c); out > 0.0) step = std::min(step, c.mass / out);
   return step;
 }
 
@@ -247,6 +264,14 @@ void PorousFlow::apply_fluxes(double time_step) {
         change_[c] -= flux, change_[c + grid_.nx] += flux;
       }
     }
+  // An unstemmed hole's collar, at the sub-step's start state like the faces.
+  for (Chamber& c : chambers_) {
+    // Never below the atmosphere's density: the subsonic flux ~ √(p − p_a) would overshoot it.
+    const double out =
+        std::min(std::max(0.0, c.mass - gas_.density(atmospheric_pressure_) * c.volume), time_step * collar_outflow(c));
+    c.mass -= out;
+    vented_ += out;
+  }
   for (std::size_t c = 0; c < mass_.size(); ++c) {
     if (kind_[c] == CellKind::vent) {
       vented_ += change_[c];

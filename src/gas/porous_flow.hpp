@@ -88,6 +88,12 @@ public:
   void set_chamber(std::size_t chamber, double hole_volume, const std::vector<std::int64_t>& cells);
   /// Adds gas mass to a chamber [kg/m] (the charge's products at t_h).
   void add_chamber_mass(std::size_t chamber, double mass);
+  /// Opens a chamber to the atmosphere through an unstemmed collar: per unit thickness of the
+  /// section it loses `opening` × G(p, ρ) [kg/(m s)], G the collar's mass flux
+  /// (gas/collar_vent.hpp) and `opening` = A_hole/L_column [m] (the hole's cross-section over the
+  /// length of the column it drains: the well-mixed column's share per unit depth). What leaves
+  /// counts as vented. 0 closes it (a stemmed hole).
+  void set_collar_opening(std::size_t chamber, double opening);
   double chamber_pressure(std::size_t chamber) const { return chambers_.at(chamber).pressure; }
   double chamber_mass(std::size_t chamber) const { return chambers_.at(chamber).mass; }
 
@@ -122,7 +128,10 @@ private:
     double hole_volume = 0.0;  ///< the hole's area [m²]
     double volume = 0.0;       ///< the hole and its cells' crack voids [m²]
     double mass = 0.0, pressure = 0.0;
+    double collar_opening = 0.0;  ///< A_hole/L_column of an unstemmed hole [m]; 0 stemmed
   };
+  /// Mass per unit thickness and time chamber `c` loses through its collar [kg/(m s)].
+  double collar_outflow(const Chamber& c) const;
   /// Density of the gas a cell holds, its chamber's if it has one [kg/m³].
   double node_density(std::int64_t cell) const;
   /// K of the face between cell a and its neighbour b (length `length`, centre distance

@@ -28,7 +28,13 @@ PorousFlowGas::PorousFlowGas(PorousFlowParameters parameters, PorousRockTopology
         fmt::format("porous flow gas: {} vent flags for {} cells", parameters_.vent.size(), parameters_.grid.size()));
   for (std::int64_t c = 0; c < parameters_.grid.size(); ++c)
     if (parameters_.vent[static_cast<std::size_t>(c)]) flow_.set_kind(c, CellKind::vent);
-  for (std::size_t h = 0; h < holes; ++h) flow_.add_chamber();
+  if (!parameters_.collar_opening.empty() && parameters_.collar_opening.size() != holes)
+    throw std::invalid_argument(
+        fmt::format("porous flow gas: {} collar openings for {} holes", parameters_.collar_opening.size(), holes));
+  for (std::size_t h = 0; h < holes; ++h) {
+    flow_.add_chamber();
+    if (!parameters_.collar_opening.empty()) flow_.set_collar_opening(h, parameters_.collar_opening[h]);
+  }
   released_.assign(holes, 0);
   hole_pressure_.assign(holes, 0.0);
   hole_gas_volume_.assign(holes, 0.0);

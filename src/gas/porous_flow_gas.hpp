@@ -13,7 +13,8 @@
 ///  * Cracks are the broken joints with their opened area, along the mid-line of their faces.
 ///  * A crack face carries the pressure of the cell holding the crack's midpoint; a hole wall its
 ///    chamber's.
-///  * Vent cells (free faces) hold atmospheric pressure and take what flows in.
+///  * Vent cells (free faces) hold atmospheric pressure and take what flows in; an unstemmed hole's
+///    chamber also vents through its collar (gas/collar_vent.hpp).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -40,6 +41,9 @@ struct PorousFlowParameters {
   double atmospheric_pressure = 101325.0;  ///< [Pa]
   std::vector<std::uint8_t> vent;          ///< per cell, 1 for a vent cell (open to the atmosphere)
   double safety = 0.9;                     ///< sub-steps at this fraction of the flow's stable step
+  /// Per hole, A_hole/L_column [m] of an unstemmed hole that vents through its collar
+  /// (PorousFlow::set_collar_opening); 0 for a stemmed one; empty: all stemmed.
+  std::vector<double> collar_opening;
 };
 
 /// The seed 000 gas model; see the file comment.

@@ -61,6 +61,14 @@ gas::PorousFlowParameters porous_flow_parameters(const Scenario& scenario, const
                         (free_side[3] && j == grid.ny - 1);
       parameters.vent[static_cast<std::size_t>(grid.index(i, j))] = vent;
     }
+  // An unstemmed hole's collar: its cross-section over the column it drains.
+  parameters.collar_opening.assign(holes.size(), 0.0);
+  // (With gas, the gas holes are the scenario's holes in order.)
+  for (std::size_t h = 0; h < holes.size() && h < scenario.holes.size(); ++h) {
+    const HoleSpec& hole = scenario.holes[h];
+    if (!hole.stemmed)
+      parameters.collar_opening[h] = 0.25 * M_PI * hole.geometry.diameter * hole.geometry.diameter / hole.column_length;
+  }
   return parameters;
 }
 

@@ -176,6 +176,14 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     hole.delay = h.number("delay");
     if (hole.delay < 0.0) h.fail("delay", "'delay' must not be negative");
     hole.liner = h.boolean("liner");
+    hole.stemmed = h.boolean("stemmed");
+    if (!hole.stemmed) {
+      hole.column_length = positive(h, "column_length");
+      // Only the porous flow's chambers hold a hole's gas as a mass that can leave by the collar.
+      if (!document.has_section("gas") || !document.section("gas").boolean("enabled") ||
+          document.section("gas").string("model") != "porous_flow")
+        h.fail("stemmed", "'stemmed = false' (a venting collar) needs [gas] model = \"porous_flow\"");
+    }
     scenario.holes.push_back(std::move(hole));
   }
 

@@ -43,6 +43,10 @@ struct HoleSpec {
   std::string charge;  ///< explosive or pressure name; empty = unloaded
   double delay = 0.0;  ///< [s]
   bool liner = false;  ///< no gas into its cracks
+  /// false: the collar is open and the products vent through it (porous flow), draining a column
+  /// of column_length [m]
+  bool stemmed = true;
+  double column_length = 0.0;
 };
 
 /// The [gas] table: detonation-gas pressurisation of the holes and their cracks.

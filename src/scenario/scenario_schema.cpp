@@ -52,6 +52,17 @@ ParameterSchema make_schema() {
        "an [explosive.NAME], a built-in explosive (anfo, emulsion, tnt, petn, anfo_angooran, "
        "seed001) or a [[pressure]] name; empty = unloaded hole");
   number("hole[].delay", D::time, "0", "detonation time of the hole's charge");
+  s.declare({"hole[].stemmed",
+             K::boolean,
+             D::dimensionless,
+             "true",
+             "false: the hole's collar is open (no stemming) and, with [gas] model = \"porous_flow\", its products vent "
+             "through it to the atmosphere as an isentropic (choked, then subsonic) flow out of the hole's cross-section, "
+             "draining its column_length; true: they leave only through the cracks (seed 000's perfect stemming)",
+             {}});
+  number("hole[].column_length", D::length, std::nullopt,
+         "stemmed = false, required: the length of the charge column the open collar drains (the plan section is a "
+         "slice of it; seed 000's bench: 9 m)");
   s.declare({"hole[].liner",
              K::boolean,
              D::dimensionless,

@@ -222,7 +222,47 @@ TEST(PorousFlowRun, GasDrivesANotchThatThePulseAloneLeaves) {
   EXPECT_EQ(lined, 0u);
 }
 
+/// The blast with its hole unstemmed: the collar open over a 9 m column.
+std::string unstemmed(const std::string& toml) {
+  std::string text = toml;
+  const std::string charge = "charge = \"seed001\"\n";
+  text.insert(text.find(charge) + charge.size(), "stemmed = false\ncolumn_length = \"9 m\"\n");
+  return text;
+}
+
+TEST(PorousFlowRun, UnstemmedHoleVentsThroughItsCollar) {
+  // Same blast, stemmed and unstemmed: the open collar takes gas out of the hole (counted as
+  // vented, the mass still conserved to round-off), so the hole's pressure falls below the stemmed
+  // one's; at a choked rate of (A/L) ρ a Φ the column of 9 m drains over tens of milliseconds, so
+  // in 0.6 ms it loses a few per cent.
+  Blast stemmed(blast(porous)), open(unstemmed(blast(porous)));
+  ASSERT_EQ(open.solver.setup().gas->porous_flow->collar_opening.size(), 1u);
+  EXPECT_NEAR(open.solver.setup().gas->porous_flow->collar_opening[0], 0.25 * std::numbers::pi * 0.01 / 9.0, 1e-15);
+  EXPECT_EQ(stemmed.solver.setup().gas->porous_flow->collar_opening[0], 0.0);
+  double released = 0.0;
+  while (open.solver.time() < open.scenario.run.end_time) {
+    stemmed.solver.step();
+    open.solver.step();
+    const auto& flow = open.gas().flow();
+    if (released == 0.0) released = flow.total_mass() + flow.vented_mass();
+    if (released > 0.0) {
+      ASSERT_NEAR(flow.total_mass() + flow.vented_mass(), released, 1e-12 * released);
+    }
+  }
+  const double vented = open.gas().flow().vented_mass(), closed_vented = stemmed.gas().flow().vented_mass();
+  std::printf("unstemmed: vented %.4g of %.4g kg/m (stemmed %.3g); hole %.4g MPa (stemmed %.4g MPa)\n", vented, released,
+              closed_vented, 1e-6 * open.solver.gas()->hole_pressure()[0], 1e-6 * stemmed.solver.gas()->hole_pressure()[0]);
+  EXPECT_GT(vented, closed_vented + 0.005 * released);
+  EXPECT_LT(vented, 0.2 * released);
+  EXPECT_LT(open.solver.gas()->hole_pressure()[0], stemmed.solver.gas()->hole_pressure()[0]);
+}
+
 TEST(PorousFlowRun, KeysAreChecked) {
+  // An open collar needs its column's length, and the porous flow (the front model has no mass to vent).
+  std::string no_length = unstemmed(blast(porous));
+  no_length.erase(no_length.find("column_length"), std::string("column_length = \"9 m\"\n").size());
+  EXPECT_THROW(scenario::parse_scenario(no_length, "porous.toml"), InputError);
+  EXPECT_THROW(scenario::parse_scenario(unstemmed(blast("front_speed = \"200 m/s\"\n")), "porous.toml"), InputError);
   // No eddy viscosity: the seed gives none, so it must be given.
   EXPECT_THROW(scenario::parse_scenario(blast("model = \"porous_flow\"\n"), "porous.toml"), InputError);
   EXPECT_THROW(scenario::parse_scenario(blast(porous + "atmospheric_pressure = \"-1 kPa\"\n"), "porous.toml"), InputError);

@@ -4,8 +4,11 @@
 // linear diffusion rate D k² with D = γ p h̄²/(12 μ_t), the derived forward-Euler limit is sharp
 // (the shortest mode is stable at the limit and grows just past it), and a gas pulse spreads as
 // Barenblatt's similarity solutions of the porous-medium equation it reduces to (1D, and 2D radial:
-// the validation catalogue's case G4), also when the gas starts in a hole's chamber.
+// the validation catalogue's case G4), also when the gas starts in a hole's chamber; an unstemmed
+// hole's chamber empties through its collar as the closed form of a choked reservoir.
 #include "gas/porous_flow.hpp"
+
+#include "gas/collar_vent.hpp"
 
 #include <gtest/gtest.h>
 
@@ -266,6 +269,59 @@ TEST(PorousFlow, GasReleasedInAChamberSpreadsAsTheRadialPointSource) {
   EXPECT_NEAR(total, quadrant_mass, 1e-12 * quadrant_mass);
   EXPECT_NEAR(second_moment, exact_moment, 0.01 * exact_moment);
   EXPECT_LT(difference / exact_total, 0.01);
+}
+
+TEST(CollarVent, MassFluxIsTheIsentropicNozzles) {
+  const double gamma = 3.0, pressure = 1e8, density = 500.0, sound = std::sqrt(gamma * pressure / density);
+  // Choked: (2/(γ+1))^((γ+1)/(2(γ−1))) = 0.5 for γ = 3.
+  EXPECT_NEAR(collar_mass_flux(pressure, density, gamma, 1e5), 0.5 * density * sound, 1e-12 * density * sound);
+  // The subsonic branch meets the choked one at the critical ratio (2/(γ+1))^(γ/(γ−1)) = 0.3536.
+  const double critical = std::pow(0.5, 1.5);
+  const double below = collar_mass_flux(pressure, density, gamma, critical * pressure * (1.0 - 1e-9));
+  const double above = collar_mass_flux(pressure, density, gamma, critical * pressure * (1.0 + 1e-9));
+  EXPECT_NEAR(above, below, 1e-6 * below);
+  EXPECT_EQ(collar_mass_flux(1e5, density, gamma, 1e5), 0.0);
+  EXPECT_EQ(collar_mass_flux(5e4, density, gamma, 1e5), 0.0);
+}
+
+TEST(CollarVent, UnstemmedChamberEmptiesAsAChokedReservoir) {
+  // A chamber of fixed volume V with no cracks, open through a collar of A/L: while choked,
+  // dρ/dt = −(A/L)/V · Φ √(γ c) ρ^((γ+1)/2), Φ = (2/(γ+1))^((γ+1)/(2(γ−1))), so
+  // ρ^(−(γ−1)/2) = ρ₀^(−(γ−1)/2) + k (γ−1)/2 t with k = (A/L) Φ √(γ c)/V. The vented mass makes up
+  // the rest exactly.
+  const FlowGrid grid{0.0, 0.0, 0.05, 0.05, 4, 4};
+  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+  flow.set_geometry(uniform(grid, 0.0, 0.0));
+  const double diameter = 0.1, column = 9.0, volume = 0.25 * std::numbers::pi * diameter * diameter;
+  const double opening = volume / column;
+  flow.add_chamber();
+  flow.set_chamber(0, volume, {});
+  flow.set_collar_opening(0, opening);
+  const double density0 = 490.0, mass0 = density0 * volume;
+  flow.add_chamber_mass(0, mass0);
+  const double gamma = products.exponent;
+  const double phi = std::pow(2.0 / (gamma + 1.0), (gamma + 1.0) / (2.0 * (gamma - 1.0)));
+  const double k = opening * phi * std::sqrt(gamma * products.coefficient) / volume;
+  const double critical = std::pow(2.0 / (gamma + 1.0), gamma / (gamma - 1.0));
+  double time = 0.0, largest = 0.0;
+  const double step = 1e-6;
+  while (flow.chamber_pressure(0) * critical > atmosphere && time < 0.1) {
+    flow.advance(step, 0.9);
+    time += step;
+    const double exact =
+        std::pow(std::pow(density0, -0.5 * (gamma - 1.0)) + 0.5 * k * (gamma - 1.0) * time, -2.0 / (gamma - 1.0));
+    largest = std::max(largest, std::abs(flow.chamber_mass(0) / volume - exact) / exact);
+    ASSERT_NEAR(flow.chamber_mass(0) + flow.vented_mass(), mass0, 1e-12 * mass0);
+  }
+  std::printf("collar: choked for %.3g ms, density %.4g kg/m3 at the end, largest error %.2e\n", 1e3 * time,
+              flow.chamber_mass(0) / volume, largest);
+  EXPECT_GT(time, 1e-3);
+  // Forward Euler on a decay of rate ~ a/L = 100/s with 1 µs steps: errors of order 1e-4.
+  EXPECT_LT(largest, 1e-3);
+  // Then subsonic to the atmosphere, never below it.
+  for (int s = 0; s < 200; ++s) flow.advance(1e-3, 0.9);
+  EXPECT_GE(flow.chamber_pressure(0), atmosphere * (1.0 - 1e-9));  // round-off of p(ρ(p_a))
+  EXPECT_LT(flow.chamber_pressure(0), 1.01 * atmosphere);
 }
 
 }  // namespace
