@@ -88,6 +88,7 @@ BlastMetrics blast_metrics(const BlastState& state, const std::vector<BlastHole>
   const std::size_t count = state.x.size();
   if (state.y.size() != count || state.mass.size() != count || state.rock_area.size() != count ||
       state.fragment.size() != count || (!state.counted.empty() && state.counted.size() != count) ||
+      (!state.vx.empty() && state.vx.size() != count) || state.vy.size() != state.vx.size() ||
       state.broken_y.size() != state.broken_x.size())
     throw InputError(fmt::format("blast metrics: the arrays of the {} items or of the {} broken links differ in length", count,
                                  state.broken_x.size()));
@@ -126,6 +127,7 @@ BlastMetrics blast_metrics(const BlastState& state, const std::vector<BlastHole>
   metrics.oversize_size = thresholds.oversize_size > 0.0 ? thresholds.oversize_size : oversize_burden_fraction * geometry.burden;
   metrics.zone_lateral_margin = holes.size() > 1 ? 0.5 * geometry.spacing : geometry.burden;
   std::vector<double> zone_mass(state.fragment_size.size(), 0.0);
+  double momentum = 0.0, kinetic = 0.0;
   for (std::size_t i = 0; i < count; ++i) {
     const double along = geometry.along(state.x[i], state.y[i]);
     if (!counted(i) || geometry.ahead(state.x[i], state.y[i]) < -deepest ||
@@ -134,6 +136,14 @@ BlastMetrics blast_metrics(const BlastState& state, const std::vector<BlastHole>
     zone_mass[state.fragment[i]] += state.mass[i];
     metrics.zone_mass += state.mass[i];
     ++metrics.zone_items;
+    if (!state.vx.empty()) {
+      momentum += state.mass[i] * (state.vx[i] * geometry.normal_x + state.vy[i] * geometry.normal_y);
+      kinetic += 0.5 * state.mass[i] * (state.vx[i] * state.vx[i] + state.vy[i] * state.vy[i]);
+    }
+  }
+  if (!state.vx.empty() && metrics.zone_mass > 0.0) {
+    metrics.heave_velocity = momentum / metrics.zone_mass;
+    metrics.zone_kinetic_energy = kinetic;
   }
   if (!(metrics.zone_mass > 0.0)) {
     metrics.problem = "the blasted zone holds no rock (no counted disk or triangle lies in it)";

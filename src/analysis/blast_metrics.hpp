@@ -30,6 +30,10 @@
 /// fragment joined to the rock behind, and counts as oversize; the in-situ rock beyond the deepest
 /// connected crack is left out.
 ///
+/// Heave. With item velocities given: heave_velocity = Σ m v·n / Σ m over the zone's items, n the
+/// row's normal towards the free face (the burden's mean throw: seed 000 compares it between
+/// stemmed and unstemmed holes), and zone_kinetic_energy = ½ Σ m |v|² over them.
+///
 /// Oversize and passing curve. oversize_fraction = mass of the zone's items in fragments with d
 /// above oversize_size / mass of the zone's items (default B/2: a piece half the burden across
 /// means the burden broke into at most two across its depth; it scales with the model, from lab
@@ -64,6 +68,7 @@ struct BlastState {
   std::span<const std::uint8_t> counted;       ///< per item, 0: left out of every figure; empty: every item counts
   std::span<const double> fragment_size;       ///< d of each fragment [m]
   std::span<const double> broken_x, broken_y;  ///< each broken link's point at t = 0 [m]
+  std::span<const double> vx, vy;              ///< each item's velocity now [m/s]; empty: no heave figures
   BlastBox bounds;                             ///< holds every item and broken point: the crack grid's extent
 };
 
@@ -76,20 +81,22 @@ struct BlastThresholds {
 
 /// The metrics; an optional is empty when the blast geometry is undefined (`problem` says why).
 struct BlastMetrics {
-  double cell_size = 0.0;                   ///< h of the crack grid [m]
-  std::int64_t connected_cracks = 0;        ///< broken links in the crack zone linked to a hole
-  std::int64_t broken_links = 0;            ///< all broken links
-  std::optional<double> back_break;         ///< [m]
-  double powder_size = 0.0;                 ///< threshold used [m]
-  double powdered_area = 0.0;               ///< rock area of the powder fragments, per the 1 m slice [m^2]
-  double oversize_size = 0.0;               ///< threshold used [m]; 0 when the geometry is undefined
-  std::optional<double> oversize_fraction;  ///< [-]
-  double zone_mass = 0.0;                   ///< mass of the blasted zone's items [kg]
-  std::int64_t zone_items = 0;              ///< items in the blasted zone
-  double zone_lateral_margin = 0.0;         ///< S/2, or B for one hole [m]
-  std::vector<PassingPoint> passing;        ///< over the zone, ascending sizes; empty when undefined
-  std::int64_t items_left_out = 0;          ///< items not counted
-  std::string problem;                      ///< why the zone figures are empty ("" when defined)
+  double cell_size = 0.0;                     ///< h of the crack grid [m]
+  std::int64_t connected_cracks = 0;          ///< broken links in the crack zone linked to a hole
+  std::int64_t broken_links = 0;              ///< all broken links
+  std::optional<double> back_break;           ///< [m]
+  double powder_size = 0.0;                   ///< threshold used [m]
+  double powdered_area = 0.0;                 ///< rock area of the powder fragments, per the 1 m slice [m^2]
+  double oversize_size = 0.0;                 ///< threshold used [m]; 0 when the geometry is undefined
+  std::optional<double> oversize_fraction;    ///< [-]
+  double zone_mass = 0.0;                     ///< mass of the blasted zone's items [kg]
+  std::int64_t zone_items = 0;                ///< items in the blasted zone
+  std::optional<double> heave_velocity;       ///< the zone's mean velocity towards the free face [m/s]
+  std::optional<double> zone_kinetic_energy;  ///< ½ Σ m |v|² of the zone's items [J/m]
+  double zone_lateral_margin = 0.0;           ///< S/2, or B for one hole [m]
+  std::vector<PassingPoint> passing;          ///< over the zone, ascending sizes; empty when undefined
+  std::int64_t items_left_out = 0;            ///< items not counted
+  std::string problem;                        ///< why the zone figures are empty ("" when defined)
 };
 
 /// The smallest size d of the curve with P(d) >= fraction, e.g. d50 at 0.5 [m] (the step curve's

@@ -24,13 +24,15 @@ BlastMetrics fdem_blast_metrics(const fdem::Solver& solver, const FragmentSet& f
   const fracture::JointSet& joints = solver.joints();
 
   // The items: the triangles at their reference centroids.
-  std::vector<double> x(count), y(count), mass(count), area(count);
+  std::vector<double> x(count), y(count), mass(count), area(count), vx(count), vy(count);
   double mean_size = 0.0;
   for (std::size_t t = 0; t < count; ++t) {
     const auto& n = triangles[t];
     x[t] = (nodes.x0[n[0]] + nodes.x0[n[1]] + nodes.x0[n[2]]) / 3.0;
     y[t] = (nodes.y0[n[0]] + nodes.y0[n[1]] + nodes.y0[n[2]]) / 3.0;
     area[t] = solver.references()[t].area;
+    vx[t] = (nodes.vx[n[0]] + nodes.vx[n[1]] + nodes.vx[n[2]]) / 3.0;
+    vy[t] = (nodes.vy[n[0]] + nodes.vy[n[1]] + nodes.vy[n[2]]) / 3.0;
     mass[t] = solver.rock().density * area[t];
     mean_size += equivalent_circle_diameter(area[t]) / static_cast<double>(count);
   }
@@ -59,6 +61,7 @@ BlastMetrics fdem_blast_metrics(const fdem::Solver& solver, const FragmentSet& f
   state.x = x, state.y = y, state.mass = mass, state.rock_area = area, state.fragment = fragment;
   state.fragment_size = fragment_size;
   state.broken_x = broken_x, state.broken_y = broken_y;
+  state.vx = vx, state.vy = vy;
   state.bounds = bounds;
 
   BlastThresholds thresholds;

@@ -89,6 +89,11 @@ nlohmann::json blast_summary(const scenario::Scenario& scenario, const analysis:
     if (distribution.contains(key)) blast[key] = distribution[key];
   blast["zone"] = {
       {"mass", metrics.zone_mass}, {names.items, metrics.zone_items}, {"lateral_margin", metrics.zone_lateral_margin}};
+  // The FDEM engine measures the zone's motion at the end (heave); the bonded particles do not yet.
+  if (metrics.heave_velocity) {
+    blast["heave_velocity"] = *metrics.heave_velocity;
+    blast["zone"]["kinetic_energy"] = optional_json(metrics.zone_kinetic_energy);
+  }
   blast["cracks"] = {{names.broken_links, metrics.broken_links},
                      {"connected_to_holes", metrics.connected_cracks},
                      {"cell_size", metrics.cell_size}};

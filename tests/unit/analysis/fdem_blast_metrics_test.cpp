@@ -136,6 +136,29 @@ TEST(FdemBlastMetrics, PowderOversizeAndPassingOfKnownFragments) {
   EXPECT_THROW(fdem_blast_metrics(solver, fragments, holes, top_face(), {-1.0, 0.0, 0.0}), InputError);
 }
 
+TEST(FdemBlastMetrics, HeaveIsTheZonesMeanVelocityTowardsTheFreeFace) {
+  // The block in front of the hole moving up (towards the free top) at 2 m/s and sideways at 1 m/s,
+  // the rest at rest: heave = 2 m/s × the block's share of the zone's mass, and the zone's
+  // kinetic energy ½ m (2² + 1²) of the block.
+  fdem::Solver solver = jointed_square();
+  for (const auto& [x0, y0, x1, y1] : {std::array{-0.1, 0.24, 0.1, 0.24}, std::array{0.1, 0.24, 0.1, 0.44},
+                                       std::array{0.1, 0.44, -0.1, 0.44}, std::array{-0.1, 0.44, -0.1, 0.24}})
+    solver.pre_break_joints(along(solver, x0, y0, x1, y1));
+  fdem::NodeArrays& nodes = solver.nodes();
+  for (std::size_t t = 0; t < solver.triangles().size(); ++t) {
+    const auto& n = solver.triangles()[t];
+    const double x = (nodes.x0[n[0]] + nodes.x0[n[1]] + nodes.x0[n[2]]) / 3.0;
+    const double y = (nodes.y0[n[0]] + nodes.y0[n[1]] + nodes.y0[n[2]]) / 3.0;
+    if (std::abs(x) < 0.1 && y > 0.24 && y < 0.44)
+      for (const std::int32_t i : n) nodes.vx[i] = 1.0, nodes.vy[i] = 2.0;
+  }
+  const BlastMetrics metrics = fdem_blast_metrics(solver, find_fragments(solver), holes, top_face());
+  const double block_mass = density * 0.04, zone_mass = 900 * density * 0.5 * cell * cell;
+  ASSERT_TRUE(metrics.heave_velocity.has_value());
+  EXPECT_NEAR(*metrics.heave_velocity, 2.0 * block_mass / zone_mass, 1e-12);
+  EXPECT_NEAR(*metrics.zone_kinetic_energy, 0.5 * block_mass * 5.0, 1e-9);
+}
+
 TEST(BlastMetrics, NeutralChecksAndItemsLeftOut) {
   // Two items of one fragment and one of another, the second not counted.
   const std::vector<double> x = {0.0, 0.1, 0.2}, y = {0.1, 0.1, 0.1}, mass = {1.0, 1.0, 2.0}, area = {1.0, 1.0, 2.0};
