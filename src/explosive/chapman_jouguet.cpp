@@ -7,11 +7,7 @@
 
 namespace brisance::explosive {
 
-double ChapmanJouguetCharge::decoupling() const {
-  // Fully coupled when the charge diameter is not given (0) or fills the hole.
-  const double ratio = charge_diameter > 0.0 ? charge_diameter / borehole_diameter : 1.0;
-  return std::pow(ratio, 2.0 * gamma);
-}
+double ChapmanJouguetCharge::decoupling() const { return std::pow(coupling_ratio(), 2.0 * gamma); }
 
 double ChapmanJouguetCharge::borehole_pressure() const { return detonation_pressure() * decoupling(); }
 

@@ -47,8 +47,13 @@ struct ChapmanJouguetCharge {
   /// Quasi-static borehole pressure once the products fill the hole,
   /// p_gm = p_e (d_e/d_b)^(2γ) [Pa] (eq. 4).
   double borehole_pressure() const;
+  /// d_e/d_b [-]: 1 when the charge diameter is not given (0: fully coupled) or fills the hole.
+  double coupling_ratio() const { return charge_diameter > 0.0 ? charge_diameter / borehole_diameter : 1.0; }
   /// Decoupling factor (d_e/d_b)^(2 gamma) of eq. 4 [-] (1 when fully coupled).
   double decoupling() const;
+  /// Density of the products once they fill the hole, ρ_e (d_e/d_b)² [kg/m³] (the charge's mass
+  /// over the hole's area).
+  double fill_density() const { return density * coupling_ratio() * coupling_ratio(); }
   /// Peak pressure on the hole wall [Pa]: seed001, p_m = n p_gm (eq. 5); seed004,
   /// P_max = 0.125 rho_e D^2 (d_e/d_b)^(2 gamma).
   double peak_pressure() const;

@@ -536,8 +536,7 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
         gas_charge.start_time = hole.delay + explosive::time_to_fall_below(load.history, gas_charge.fill_pressure);
       }
       // The products' density in the hole: the charge's mass over the hole's area.
-      const double fill_density =
-          charge ? charge->density * std::pow(charge->charge_diameter / charge->borehole_diameter, 2.0) : 0.0;
+      const double fill_density = charge ? charge->fill_density() : 0.0;
       setup.gas->holes.push_back({load.boundary, gas_charge, fill_density});
     }
     setup.loads.push_back(std::move(load));

@@ -36,6 +36,11 @@ TEST(ChapmanJouguet, FullyCoupledWhenNoChargeDiameter) {
   ChapmanJouguetCharge charge = seed001_charge();
   charge.charge_diameter = 0.0;
   EXPECT_DOUBLE_EQ(charge.borehole_pressure(), charge.detonation_pressure());
+  // The products then fill the hole at the explosive's own density (the porous flow's release;
+  // it was 0, so that a fully coupled hole released no gas).
+  EXPECT_DOUBLE_EQ(charge.fill_density(), charge.density);
+  charge.charge_diameter = 0.5 * charge.borehole_diameter;
+  EXPECT_DOUBLE_EQ(charge.fill_density(), 0.25 * charge.density);
 }
 
 TEST(ChapmanJouguet, AngooranAnfoMatchesSeed004) {
