@@ -39,11 +39,12 @@ struct StripResult {
   double cell = 0.0;  ///< h [m]
 };
 
-StripResult pull_strip(int across, fracture::CharacteristicLength characteristic) {
-  const double h = width / across;
-  const int along = static_cast<int>(std::lround(length / h));
+/// The strip on `strip_mesh` (L × W centred on the origin) of element size h: the platens are the
+/// triangles within h of the ends, the weak band those whose centroid lies in (band_low, band_high).
+StripResult pull_strip(mesh::TriangleMesh strip_mesh, double h, double band_low, double band_high,
+                       fracture::CharacteristicLength characteristic) {
   fdem::ModelSetup setup;
-  setup.mesh = mesh::structured_rectangle(length, width, along, across, mesh::Diagonal::right);
+  setup.mesh = std::move(strip_mesh);
   setup.rock = {2500.0, 10e9, 0.2, material::PlaneAssumption::strain};
   fracture::FractureParameters fracture;
   fracture.model = fracture::FractureModel::rankine;
@@ -59,7 +60,7 @@ StripResult pull_strip(int across, fracture::CharacteristicLength characteristic
     const double cx = (m.x[n[0]] + m.x[n[1]] + m.x[n[2]]) / 3.0;
     if (cx < -0.5 * length + h) left.triangles.push_back(static_cast<std::int32_t>(t));
     if (cx > 0.5 * length - h) right.triangles.push_back(static_cast<std::int32_t>(t));
-    if (cx > 0.0 && cx < h) fracture.rankine.element_strength_factor[t] = weak, ++band;
+    if (cx > band_low && cx < band_high) fracture.rankine.element_strength_factor[t] = weak, ++band;
   }
   setup.fracture = fracture;
   setup.contact = contact::ContactParameters{10e9, 0.5, 0.0};
@@ -110,10 +111,17 @@ StripResult pull_strip(int across, fracture::CharacteristicLength characteristic
   return result;
 }
 
+/// The structured strip of `across` right-triangle cells across, its weak band one column.
+StripResult pull_structured_strip(int across, fracture::CharacteristicLength characteristic) {
+  const double h = width / across;
+  const int along = static_cast<int>(std::lround(length / h));
+  return pull_strip(mesh::structured_rectangle(length, width, along, across, mesh::Diagonal::right), h, 0.0, h, characteristic);
+}
+
 class RankineStrip : public ::testing::TestWithParam<int> {};
 
 TEST_P(RankineStrip, CrackDissipatesFractureEnergyTimesWidthAndFollowsTheSofteningCurve) {
-  const StripResult r = pull_strip(GetParam(), fracture::CharacteristicLength::projected);
+  const StripResult r = pull_structured_strip(GetParam(), fracture::CharacteristicLength::projected);
   const double f = weak * strength;
   EXPECT_NEAR(r.peak_stress, f, 0.01 * f);
   EXPECT_NEAR(r.softening_work, fracture_energy * width, 0.05 * fracture_energy * width);
@@ -139,7 +147,7 @@ TEST(RankineStripSqrtArea, SeedsLengthDissipatesRootTwoTimesMoreOnRightTriangles
   // √A of a right triangle with legs h is h/√2, while the band is h wide: the seed's choice books
   // √2 G_f per crack length on this mesh (and 1.32 on equilateral triangles) — the reason for the
   // projected default.
-  const StripResult r = pull_strip(8, fracture::CharacteristicLength::sqrt_area);
+  const StripResult r = pull_structured_strip(8, fracture::CharacteristicLength::sqrt_area);
   EXPECT_NEAR(r.softening_work, std::sqrt(2.0) * fracture_energy * width, 0.05 * fracture_energy * width);
 }
 
