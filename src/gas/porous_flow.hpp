@@ -111,6 +111,17 @@ public:
   std::int64_t advance(double time_step, double safety = 0.9);
   /// One forward-Euler step of exactly `time_step` [s], stable or not (for tests of the limit).
   void euler_step(double time_step);
+  /// Advances the flow by `time_step` [s] by a linearly implicit (backward-Euler) step, for small
+  /// eddy viscosities, where the explicit limit falls to nanoseconds in wide cracks: with the
+  /// faces' conductances K at the start (upstream as ever) and each node's pressure linearised in
+  /// its mass, p ≈ pⁿ + p'(Mⁿ) ΔM with p' = γ p/M, the masses solve
+  ///   (I + Δt L P') ΔM = −Δt L pⁿ  (L the K-weighted graph Laplacian of the nodes, vents held at
+  ///   p_a, P' = diag p'),
+  /// an M-matrix by columns (iterative solve, BiCGSTAB to 1e-12). The masses are then updated by
+  /// the faces' fluxes at the linearised pressures, so the step conserves mass to round-off as
+  /// the explicit one does. A step that would leave a negative mass is redone as two halves
+  /// (recursively). Returns the number of implicit steps taken.
+  std::int64_t advance_implicit(double time_step);
 
   /// Pressure of each cell [Pa] (atmospheric in vent cells, its chamber's in a chamber's cells, 0 in
   /// rock cells without gas).
@@ -145,6 +156,9 @@ private:
   double limit_from_conductances() const;
   /// One forward-Euler step of the masses with those conductances, then the new pressures.
   void apply_fluxes(double time_step);
+  /// One linearly implicit step with the conductances compute_conductances() left; false (state
+  /// unchanged) when it would leave a negative mass.
+  bool implicit_step(double time_step);
   void update_pressures();
 
   FlowGrid grid_;

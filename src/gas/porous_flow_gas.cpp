@@ -82,7 +82,11 @@ void PorousFlowGas::update(const GasGeometry& geometry, double time) {
       released_[h] = 1;
     }
   }
-  last_substeps_ = started_ && time > last_time_ ? flow_.advance(time - last_time_, parameters_.safety) : 0;
+  if (started_ && time > last_time_)
+    last_substeps_ =
+        parameters_.implicit ? flow_.advance_implicit(time - last_time_) : flow_.advance(time - last_time_, parameters_.safety);
+  else
+    last_substeps_ = 0;
   last_time_ = time;
   started_ = true;
 

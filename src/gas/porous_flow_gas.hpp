@@ -41,6 +41,9 @@ struct PorousFlowParameters {
   double atmospheric_pressure = 101325.0;  ///< [Pa]
   std::vector<std::uint8_t> vent;          ///< per cell, 1 for a vent cell (open to the atmosphere)
   double safety = 0.9;                     ///< sub-steps at this fraction of the flow's stable step
+  /// Advance by one linearly implicit step per update (PorousFlow::advance_implicit) instead of
+  /// explicit sub-steps.
+  bool implicit = false;
   /// Per hole, A_hole/L_column [m] of an unstemmed hole that vents through its collar
   /// (PorousFlow::set_collar_opening); 0 for a stemmed one; empty: all stemmed.
   std::vector<double> collar_opening;

@@ -53,6 +53,7 @@ gas::PorousFlowParameters porous_flow_parameters(const Scenario& scenario, const
   parameters.products = *products;
   parameters.eddy_viscosity = spec.eddy_viscosity;
   parameters.atmospheric_pressure = spec.atmospheric_pressure;
+  parameters.implicit = spec.implicit;
   const gas::FlowGrid& grid = parameters.grid;
   parameters.vent.assign(static_cast<std::size_t>(grid.size()), 0);
   for (std::int32_t j = 0; j < grid.ny; ++j)

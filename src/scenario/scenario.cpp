@@ -272,6 +272,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
       gas.eddy_viscosity = positive(g, "eddy_viscosity");
       if (g.has("cell_size")) gas.cell_size = positive(g, "cell_size");
       gas.atmospheric_pressure = positive(g, "atmospheric_pressure");
+      gas.implicit = g.string("time_integration") == "implicit";
     }
     scenario.gas = gas;
     scenario.locations["gas"] = g.where("enabled");

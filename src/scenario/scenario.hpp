@@ -56,6 +56,7 @@ struct GasSpec {
   std::optional<double> cell_size;         ///< [m]; default 4 mesh.size_at_holes
   double eddy_viscosity = 0.0;             ///< μ_t [Pa s], with porous_flow
   double atmospheric_pressure = 101325.0;  ///< [Pa]
+  bool implicit = false;                   ///< the porous flow's linearly implicit step
 };
 
 /// A normal pressure on a side of the domain.

@@ -142,6 +142,11 @@ ParameterSchema make_schema() {
          "model = porous_flow, required: the turbulent eddy viscosity mu_t of v = -(h^2/12 mu_t) grad p (seed 000 eqs. "
          "3.6-3.7; the seed gives no value; the validation catalogue's worked case assumes 0.1 Pa s)");
   number("gas.atmospheric_pressure", D::pressure, "101.325 kPa", "model = porous_flow: the pressure vent cells hold");
+  text("gas.time_integration", "explicit",
+       "model = porous_flow: explicit (forward Euler sub-steps at the flow's stability limit, as seed 000) or implicit "
+       "(one linearly implicit backward-Euler step per mechanical step, for small eddy viscosities, whose explicit limit "
+       "in wide cracks falls to nanoseconds)",
+       {"explicit", "implicit"});
 
   s.declare({"fracture.enabled",
              K::boolean,

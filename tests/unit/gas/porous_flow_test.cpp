@@ -324,5 +324,83 @@ TEST(CollarVent, UnstemmedChamberEmptiesAsAChokedReservoir) {
   EXPECT_LT(flow.chamber_pressure(0), 1.01 * atmosphere);
 }
 
+TEST(PorousFlowImplicit, GasPulseSpreadsAsBarenblattsSolutionWithStepsFarBeyondTheExplicitLimit) {
+  // The 1D Barenblatt case above (200 cells) by linearly implicit steps 20 times the explicit
+  // limit at the start: the same solution (first order in time adds to the upstream scheme's
+  // first order in space), mass to round-off, and a small fraction of the explicit sub-steps.
+  const double gamma = products.exponent, m = gamma + 1.0, height = 1e-3, cells = 200, length = 2.0;
+  const double kappa = height * height / (12.0 * eddy_viscosity) * products.coefficient * gamma / (gamma + 1.0);
+  const FlowGrid grid{-0.5 * length, 0.0, length / cells, 0.1, static_cast<std::int32_t>(cells), 1};
+  const double s = 1000.0, b = (m - 1.0) / (2.0 * m * (m + 1.0));
+  const double w = 0.2 / std::sqrt(1.0 / b);
+  auto exact = [&](double x, double tau) { return s * barenblatt(x / w, tau * std::pow(s, m - 1.0) / (w * w), 1.0, m); };
+  const double t0 = w * w / std::pow(s, m - 1.0) / kappa, t1 = 8.0 * t0;
+  auto start = [&](PorousFlow& flow) {
+    flow.set_geometry(uniform(grid, 0.1, height));
+    for (std::int32_t i = 0; i < grid.nx; ++i) {
+      const double u = exact(grid.x0 + (i + 0.5) * grid.dx, kappa * t0);
+      if (u > 0.0) flow.set_pressure(i, products.pressure(u));
+    }
+  };
+  auto error = [&](const PorousFlow& flow) {
+    double difference = 0.0, total = 0.0;
+    for (std::int32_t i = 0; i < grid.nx; ++i) {
+      const double u = flow.mass()[i] / (0.1 * grid.dx * grid.dy), e = exact(grid.x0 + (i + 0.5) * grid.dx, kappa * t1);
+      difference += std::abs(u - e), total += e;
+    }
+    return difference / total;
+  };
+  PorousFlow explicit_flow(grid, products, eddy_viscosity, atmosphere), implicit_flow(grid, products, eddy_viscosity, atmosphere);
+  start(explicit_flow), start(implicit_flow);
+  const double initial = implicit_flow.total_mass();
+  const double step = 20.0 * implicit_flow.stable_time_step();
+  const std::int64_t explicit_steps = explicit_flow.advance(t1 - t0, 0.9);
+  std::int64_t implicit_steps = 0;
+  for (double t = t0; t < t1 - 1e-12 * t1;) {
+    const double dt = std::min(step, t1 - t);
+    implicit_steps += implicit_flow.advance_implicit(dt);
+    t += dt;
+  }
+  std::printf("implicit Barenblatt: L1 %.4f in %lld steps (explicit %.4f in %lld sub-steps), mass %.15g of %.15g\n",
+              error(implicit_flow), static_cast<long long>(implicit_steps), error(explicit_flow),
+              static_cast<long long>(explicit_steps), implicit_flow.total_mass(), initial);
+  EXPECT_NEAR(implicit_flow.total_mass(), initial, 1e-12 * initial);
+  for (const double mass : implicit_flow.mass()) EXPECT_GE(mass, -1e-12 * initial);
+  EXPECT_LT(error(implicit_flow), 0.05);  // the explicit bound at 100 cells
+  EXPECT_LT(implicit_steps, explicit_steps / 5);
+}
+
+TEST(PorousFlowImplicit, MassIsConservedWithVentsAndChambers) {
+  // Random voids and pressures, a chamber in the middle and a column of vents: every implicit
+  // step moves gas without making or losing any, what leaves is counted, nothing goes negative.
+  const FlowGrid grid{0.0, 0.0, 0.05, 0.04, 20, 15};
+  PorousFlow flow(grid, products, 1e-4, atmosphere);  // a small μ_t: the explicit limit is tiny
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> fraction(0.01, 0.3), height(1e-4, 3e-3), pressure(0.0, 500e6);
+  PorousGeometry geometry = uniform(grid, 0.0, 0.0);
+  for (std::size_t c = 0; c < geometry.void_fraction.size(); ++c)
+    geometry.void_fraction[c] = c % 7 == 3 ? 0.0 : fraction(random), geometry.height_x[c] = height(random),
+    geometry.height_y[c] = height(random);
+  flow.set_geometry(geometry);
+  for (std::int64_t c = 0; c < grid.size(); ++c)
+    if (geometry.void_fraction[c] > 0.0 && c % 3 == 0) flow.set_pressure(c, pressure(random));
+  flow.add_chamber();
+  flow.set_chamber(0, 0.003, {grid.index(9, 7), grid.index(10, 7)});
+  flow.add_chamber_mass(0, 2.0);
+  for (std::int32_t j = 0; j < grid.ny; ++j) flow.set_kind(grid.index(grid.nx - 1, j), CellKind::vent);
+  const double initial = flow.total_mass() + flow.vented_mass();
+  const double limit = flow.stable_time_step();
+  std::int64_t steps = 0;
+  for (int k = 0; k < 200; ++k) {
+    steps += flow.advance_implicit(1e-7);
+    ASSERT_NEAR(flow.total_mass() + flow.vented_mass(), initial, 1e-12 * initial) << "step " << k;
+  }
+  std::printf("implicit with vents: explicit limit %.3g s, 200 steps of 1e-7 s took %lld, vented %.4g of %.4g kg/m\n", limit,
+              static_cast<long long>(steps), flow.vented_mass(), initial);
+  EXPECT_LT(limit, 1e-9);
+  EXPECT_GT(flow.vented_mass(), 0.0);
+  for (const double mass : flow.mass()) EXPECT_GE(mass, -1e-12 * initial);
+}
+
 }  // namespace
 }  // namespace brisance::gas
