@@ -31,11 +31,11 @@ PorousGeometry uniform(const FlowGrid& grid, double fraction, double height) {
   return {std::vector<double>(n, fraction), std::vector<double>(n, height), std::vector<double>(n, height)};
 }
 
-TEST(PorousFlow, MassIsConservedAndWhatVentsIsCounted) {
-  const FlowGrid grid{0.0, 0.0, 0.05, 0.04, 20, 15};
-  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> fraction(0.01, 0.3), height(1e-4, 1e-3), pressure(0.0, 200e6);
+/// Random voids (every seventh cell closed) and random pressures in a third of the open cells.
+PorousGeometry random_voids(PorousFlow& flow, const FlowGrid& grid, unsigned seed, double largest_height,
+                            double largest_pressure) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> fraction(0.01, 0.3), height(1e-4, largest_height), pressure(0.0, largest_pressure);
   PorousGeometry geometry = uniform(grid, 0.0, 0.0);
   for (std::size_t c = 0; c < geometry.void_fraction.size(); ++c)
     geometry.void_fraction[c] = c % 7 == 3 ? 0.0 : fraction(random), geometry.height_x[c] = height(random),
@@ -43,6 +43,13 @@ TEST(PorousFlow, MassIsConservedAndWhatVentsIsCounted) {
   flow.set_geometry(geometry);
   for (std::int64_t c = 0; c < grid.size(); ++c)
     if (geometry.void_fraction[c] > 0.0 && c % 3 == 0) flow.set_pressure(c, pressure(random));
+  return geometry;
+}
+
+TEST(PorousFlow, MassIsConservedAndWhatVentsIsCounted) {
+  const FlowGrid grid{0.0, 0.0, 0.05, 0.04, 20, 15};
+  PorousFlow flow(grid, products, eddy_viscosity, atmosphere);
+  PorousGeometry geometry = random_voids(flow, grid, 7, 1e-3, 200e6);
   const double initial = flow.total_mass();
   const std::int64_t steps = flow.advance(2e-3);
   std::printf("closed: %lld sub-steps, mass %.15g -> %.15g kg/m\n", static_cast<long long>(steps), initial, flow.total_mass());
@@ -375,15 +382,7 @@ TEST(PorousFlowImplicit, MassIsConservedWithVentsAndChambers) {
   // step moves gas without making or losing any, what leaves is counted, nothing goes negative.
   const FlowGrid grid{0.0, 0.0, 0.05, 0.04, 20, 15};
   PorousFlow flow(grid, products, 1e-4, atmosphere);  // a small μ_t: the explicit limit is tiny
-  std::mt19937 random(11);
-  std::uniform_real_distribution<double> fraction(0.01, 0.3), height(1e-4, 3e-3), pressure(0.0, 500e6);
-  PorousGeometry geometry = uniform(grid, 0.0, 0.0);
-  for (std::size_t c = 0; c < geometry.void_fraction.size(); ++c)
-    geometry.void_fraction[c] = c % 7 == 3 ? 0.0 : fraction(random), geometry.height_x[c] = height(random),
-    geometry.height_y[c] = height(random);
-  flow.set_geometry(geometry);
-  for (std::int64_t c = 0; c < grid.size(); ++c)
-    if (geometry.void_fraction[c] > 0.0 && c % 3 == 0) flow.set_pressure(c, pressure(random));
+  random_voids(flow, grid, 11, 3e-3, 500e6);
   flow.add_chamber();
   flow.set_chamber(0, 0.003, {grid.index(9, 7), grid.index(10, 7)});
   flow.add_chamber_mass(0, 2.0);
