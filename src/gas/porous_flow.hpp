@@ -119,8 +119,10 @@ public:
   ///   p_a, P' = diag p'),
   /// an M-matrix by columns (iterative solve, BiCGSTAB to 1e-12). The masses are then updated by
   /// the faces' fluxes at the linearised pressures, so the step conserves mass to round-off as
-  /// the explicit one does. A step that would leave a negative mass is redone as two halves
-  /// (recursively). Returns the number of implicit steps taken.
+  /// the explicit one does. A node that neighbours higher pressure is linearised by the secant to
+  /// that pressure (an empty cell's tangent is 0, which would let it take any mass), so that it
+  /// fills without overshoot. A step that would leave a negative mass or a new pressure maximum is
+  /// redone as two halves (recursively). Returns the number of implicit steps taken.
   std::int64_t advance_implicit(double time_step);
 
   /// Pressure of each cell [Pa] (atmospheric in vent cells, its chamber's in a chamber's cells, 0 in
@@ -157,7 +159,7 @@ private:
   /// One forward-Euler step of the masses with those conductances, then the new pressures.
   void apply_fluxes(double time_step);
   /// One linearly implicit step with the conductances compute_conductances() left; false (state
-  /// unchanged) when it would leave a negative mass.
+  /// unchanged) when it would leave a negative mass or a new pressure maximum.
   bool implicit_step(double time_step);
   void update_pressures();
 

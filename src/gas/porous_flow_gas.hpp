@@ -41,6 +41,11 @@ struct PorousFlowParameters {
   double atmospheric_pressure = 101325.0;  ///< [Pa]
   std::vector<std::uint8_t> vent;          ///< per cell, 1 for a vent cell (open to the atmosphere)
   double safety = 0.9;                     ///< sub-steps at this fraction of the flow's stable step
+  /// h_r [m]: a broken joint holds at least h_r times its length of void (the residual aperture of
+  /// rough crack faces that never close), for its gas and its permeability. 0: none. Besides the
+  /// physics, it bounds the gas's spring stiffness γ p L/h on a freshly opened crack, which at a
+  /// nanometre aperture and hundreds of MPa exceeds the rock's and breaks the explicit step.
+  double residual_aperture = 0.0;
   /// Advance by one linearly implicit step per update (PorousFlow::advance_implicit) instead of
   /// explicit sub-steps.
   bool implicit = false;

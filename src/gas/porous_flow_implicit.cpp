@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -53,19 +54,36 @@ bool PorousFlow::implicit_step(double time_step) {
     }
   if (faces.empty()) return true;
   const auto n = static_cast<Eigen::Index>(nodes.size());
-  // Each node's pressure and p' = dp/dM = γ p/M (0 without gas: p ∝ M^γ starts flat).
-  std::vector<double> pressure(nodes.size()), slope(nodes.size());
+  // Each node's pressure, volume and mass, and the highest pressure among its neighbours.
+  std::vector<double> pressure(nodes.size()), slope(nodes.size()), volume(nodes.size()), mass(nodes.size());
+  const double area = grid_.dx * grid_.dy;
   for (std::size_t u = 0; u < nodes.size(); ++u) {
     const std::int64_t node_index = nodes[u];
-    double p = 0.0, m = 0.0;
     if (node_index >= static_cast<std::int64_t>(count)) {
       const Chamber& chamber = chambers_[static_cast<std::size_t>(node_index) - count];
-      p = chamber.pressure, m = chamber.mass;
+      pressure[u] = chamber.pressure, mass[u] = chamber.mass, volume[u] = chamber.volume;
     } else {
-      p = pressure_[static_cast<std::size_t>(node_index)], m = mass_[static_cast<std::size_t>(node_index)];
+      const auto c = static_cast<std::size_t>(node_index);
+      pressure[u] = pressure_[c], mass[u] = mass_[c], volume[u] = void_fraction_[c] * area;
     }
-    pressure[u] = p;
-    slope[u] = m > 0.0 ? gas_.exponent * p / m : 0.0;
+  }
+  std::vector<double> highest = pressure;
+  for (const Face& f : faces) {
+    const double pa = f.a >= 0 ? pressure[static_cast<std::size_t>(f.a)] : atmospheric_pressure_;
+    const double pb = f.b >= 0 ? pressure[static_cast<std::size_t>(f.b)] : atmospheric_pressure_;
+    if (f.a >= 0) highest[static_cast<std::size_t>(f.a)] = std::max(highest[static_cast<std::size_t>(f.a)], pb);
+    if (f.b >= 0) highest[static_cast<std::size_t>(f.b)] = std::max(highest[static_cast<std::size_t>(f.b)], pa);
+  }
+  // p' of each node. A node that neighbours higher pressure fills towards it: the secant
+  // (p_high − p)/(M(p_high) − M) of the convex p(M) ∝ M^γ lies above the curve up to p_high, so the
+  // step under-fills rather than overshoots (the tangent γ p/M is 0 in an empty cell, which would
+  // let it take any mass, at any pressure). Otherwise the tangent γ p/M.
+  for (std::size_t u = 0; u < nodes.size(); ++u) {
+    const double filled = volume[u] * gas_.density(highest[u]);
+    if (highest[u] > pressure[u] && filled > mass[u])
+      slope[u] = (highest[u] - pressure[u]) / (filled - mass[u]);
+    else
+      slope[u] = mass[u] > 0.0 ? gas_.exponent * pressure[u] / mass[u] : 0.0;
   }
   // (I + Δt L P') ΔM = −Δt L pⁿ, face by face.
   std::vector<Eigen::Triplet<double>> entries;
@@ -116,6 +134,18 @@ bool PorousFlow::implicit_step(double time_step) {
   bool negative = false;
   for (std::size_t c = 0; c < count; ++c) negative |= kind_[c] == CellKind::rock && owner_[c] < 0 && mass_[c] < floor;
   for (const Chamber& c : chambers_) negative |= c.mass < floor;
+  // No new maximum: backward Euler's M-matrix keeps every linearised pressure a weighted mean of
+  // the old ones, so no node may end above the highest old pressure (gas can cross several cells
+  // in a step, so the bound is the whole grid's, not the neighbours'); the EOS's curvature could
+  // only break it where the secant under-predicts, which this catches.
+  const double ceiling = *std::max_element(pressure.begin(), pressure.end()) * (1.0 + 1e-9);
+  for (std::size_t u = 0; u < nodes.size() && !negative; ++u) {
+    const std::int64_t node_index = nodes[u];
+    const double now = node_index >= static_cast<std::int64_t>(count)
+                           ? chambers_[static_cast<std::size_t>(node_index) - count].pressure
+                           : pressure_[static_cast<std::size_t>(node_index)];
+    negative |= now > ceiling;
+  }
   if (!negative) return true;
   mass_ = saved_mass;
   for (std::size_t c = 0; c < chambers_.size(); ++c) chambers_[c].mass = saved_chambers[c];

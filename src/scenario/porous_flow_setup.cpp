@@ -54,6 +54,7 @@ gas::PorousFlowParameters porous_flow_parameters(const Scenario& scenario, const
   parameters.eddy_viscosity = spec.eddy_viscosity;
   parameters.atmospheric_pressure = spec.atmospheric_pressure;
   parameters.implicit = spec.implicit;
+  parameters.residual_aperture = spec.residual_aperture;
   const gas::FlowGrid& grid = parameters.grid;
   parameters.vent.assign(static_cast<std::size_t>(grid.size()), 0);
   for (std::int32_t j = 0; j < grid.ny; ++j)

@@ -273,6 +273,8 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
       if (g.has("cell_size")) gas.cell_size = positive(g, "cell_size");
       gas.atmospheric_pressure = positive(g, "atmospheric_pressure");
       gas.implicit = g.string("time_integration") == "implicit";
+      gas.residual_aperture = g.number("residual_aperture");
+      if (gas.residual_aperture < 0.0) g.fail("residual_aperture", "'residual_aperture' must not be negative");
     }
     scenario.gas = gas;
     scenario.locations["gas"] = g.where("enabled");

@@ -57,6 +57,7 @@ struct GasSpec {
   double eddy_viscosity = 0.0;             ///< μ_t [Pa s], with porous_flow
   double atmospheric_pressure = 101325.0;  ///< [Pa]
   bool implicit = false;                   ///< the porous flow's linearly implicit step
+  double residual_aperture = 0.0;          ///< h_r of the porous flow's cracks [m]
 };
 
 /// A normal pressure on a side of the domain.

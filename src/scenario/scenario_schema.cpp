@@ -142,6 +142,10 @@ ParameterSchema make_schema() {
          "model = porous_flow, required: the turbulent eddy viscosity mu_t of v = -(h^2/12 mu_t) grad p (seed 000 eqs. "
          "3.6-3.7; the seed gives no value; the validation catalogue's worked case assumes 0.1 Pa s)");
   number("gas.atmospheric_pressure", D::pressure, "101.325 kPa", "model = porous_flow: the pressure vent cells hold");
+  number("gas.residual_aperture", D::length, "0",
+         "model = porous_flow: h_r, the aperture a broken crack keeps however closed (rough faces), for its gas volume and "
+         "permeability; also bounds the gas's spring stiffness gamma p L/h on freshly opened cracks, which at nanometre "
+         "apertures and hundreds of MPa outruns the explicit step (10-100 um for rock cracks)");
   text("gas.time_integration", "explicit",
        "model = porous_flow: explicit (forward Euler sub-steps at the flow's stability limit, as seed 000) or implicit "
        "(one linearly implicit backward-Euler step per mechanical step, for small eddy viscosities, whose explicit limit "

@@ -379,7 +379,8 @@ TEST(PorousFlowImplicit, GasPulseSpreadsAsBarenblattsSolutionWithStepsFarBeyondT
 
 TEST(PorousFlowImplicit, MassIsConservedWithVentsAndChambers) {
   // Random voids and pressures, a chamber in the middle and a column of vents: every implicit
-  // step moves gas without making or losing any, what leaves is counted, nothing goes negative.
+  // step moves gas without making or losing any, what leaves is counted, nothing goes negative and
+  // no pressure rises above the highest at the start.
   const FlowGrid grid{0.0, 0.0, 0.05, 0.04, 20, 15};
   PorousFlow flow(grid, products, 1e-4, atmosphere);  // a small μ_t: the explicit limit is tiny
   random_voids(flow, grid, 11, 3e-3, 500e6);
@@ -390,9 +391,12 @@ TEST(PorousFlowImplicit, MassIsConservedWithVentsAndChambers) {
   const double initial = flow.total_mass() + flow.vented_mass();
   const double limit = flow.stable_time_step();
   std::int64_t steps = 0;
+  const double highest = std::max(flow.chamber_pressure(0), *std::max_element(flow.pressure().begin(), flow.pressure().end()));
   for (int k = 0; k < 200; ++k) {
     steps += flow.advance_implicit(1e-7);
     ASSERT_NEAR(flow.total_mass() + flow.vented_mass(), initial, 1e-12 * initial) << "step " << k;
+    // No new maximum (the gas only spreads), also where it enters empty cells.
+    ASSERT_LE(*std::max_element(flow.pressure().begin(), flow.pressure().end()), highest * (1.0 + 1e-9)) << "step " << k;
   }
   std::printf("implicit with vents: explicit limit %.3g s, 200 steps of 1e-7 s took %lld, vented %.4g of %.4g kg/m\n", limit,
               static_cast<long long>(steps), flow.vented_mass(), initial);
