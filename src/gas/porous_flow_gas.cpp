@@ -58,7 +58,8 @@ void PorousFlowGas::update(const GasGeometry& geometry, double time) {
     const auto& n = topology_.joint_nodes[j];
     const double ax = 0.5 * (x[n[0]] + x[n[2]]), ay = 0.5 * (y[n[0]] + y[n[2]]);
     const double bx = 0.5 * (x[n[1]] + x[n[3]]), by = 0.5 * (y[n[1]] + y[n[3]]);
-    const double residual = parameters_.residual_aperture > 0.0 ? parameters_.residual_aperture * std::hypot(bx - ax, by - ay) : 0.0;
+    const double residual =
+        parameters_.residual_aperture > 0.0 ? parameters_.residual_aperture * std::hypot(bx - ax, by - ay) : 0.0;
     cracks.push_back({ax, ay, bx, by, std::max(geometry.joint_volume[j], residual)});
     crack_joints.push_back(static_cast<std::int32_t>(j));
   };

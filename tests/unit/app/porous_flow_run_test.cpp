@@ -222,6 +222,38 @@ TEST(PorousFlowRun, GasDrivesANotchThatThePulseAloneLeaves) {
   EXPECT_EQ(lined, 0u);
 }
 
+TEST(PorousFlowRun, ImplicitFlowMatchesTheExplicitOne) {
+  // The same blast with μ_t = 0.01 Pa s, by explicit sub-steps and by one implicit step per
+  // mechanical step (0.1 µs, first order in time): the same hole pressure and wetted cracks, the
+  // mass conserved either way. With a residual aperture the gas also fills closed cracks.
+  const std::string gas = "model = \"porous_flow\"\neddy_viscosity = \"0.01 Pa s\"\ncell_size = \"50 mm\"\n";
+  Blast explicit_run(blast(gas)), implicit_run(blast(gas + "time_integration = \"implicit\"\n"));
+  Blast residual(blast(gas + "time_integration = \"implicit\"\nresidual_aperture = \"50 um\"\n"));
+  double released = 0.0;
+  while (explicit_run.solver.time() < explicit_run.scenario.run.end_time) {
+    explicit_run.solver.step();
+    implicit_run.solver.step();
+    residual.solver.step();
+    const auto& flow = implicit_run.gas().flow();
+    if (released == 0.0) released = flow.total_mass() + flow.vented_mass();
+    if (released > 0.0) {
+      ASSERT_NEAR(flow.total_mass() + flow.vented_mass(), released, 1e-12 * released);
+    }
+  }
+  const double p_explicit = explicit_run.solver.gas()->hole_pressure()[0],
+               p_implicit = implicit_run.solver.gas()->hole_pressure()[0];
+  const std::int32_t wet_explicit = explicit_run.solver.gas()->hole_wetted_joints()[0];
+  const std::int32_t wet_implicit = implicit_run.solver.gas()->hole_wetted_joints()[0];
+  std::printf(
+      "explicit: %.5g MPa, %d cracks wetted; implicit: %.5g MPa, %d; with h_r 50 um: %.5g MPa, gas volume %.4g m2 "
+      "(implicit %.4g m2)\n",
+      1e-6 * p_explicit, wet_explicit, 1e-6 * p_implicit, wet_implicit, 1e-6 * residual.solver.gas()->hole_pressure()[0],
+      residual.solver.gas()->hole_gas_volume()[0], implicit_run.solver.gas()->hole_gas_volume()[0]);
+  EXPECT_NEAR(p_implicit, p_explicit, 0.02 * p_explicit);
+  EXPECT_NEAR(wet_implicit, wet_explicit, 0.1 * wet_explicit + 2);
+  EXPECT_GT(residual.solver.gas()->hole_gas_volume()[0], implicit_run.solver.gas()->hole_gas_volume()[0]);
+}
+
 /// The blast with its hole unstemmed: the collar open over a 9 m column.
 std::string unstemmed(const std::string& toml) {
   std::string text = toml;
