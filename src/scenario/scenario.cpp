@@ -183,6 +183,8 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
       if (!document.has_section("gas") || !document.section("gas").boolean("enabled") ||
           document.section("gas").string("model") != "porous_flow")
         h.fail("stemmed", "'stemmed = false' (a venting collar) needs [gas] model = \"porous_flow\"");
+    } else if (h.has("column_length")) {
+      scenario.ignored.push_back(fmt::format("hole[{}].column_length", scenario.holes.size()));  // read only when unstemmed
     }
     scenario.holes.push_back(std::move(hole));
   }

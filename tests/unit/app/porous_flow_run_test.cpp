@@ -299,6 +299,11 @@ TEST(PorousFlowRun, KeysAreChecked) {
   EXPECT_THROW(scenario::parse_scenario(blast("model = \"porous_flow\"\n"), "porous.toml"), InputError);
   EXPECT_THROW(scenario::parse_scenario(blast(porous + "atmospheric_pressure = \"-1 kPa\"\n"), "porous.toml"), InputError);
   EXPECT_THROW(scenario::parse_scenario(blast("model = \"darcy\"\n"), "porous.toml"), InputError);
+  // A column length on a stemmed hole is not read, and said so.
+  std::string stemmed_with_length = unstemmed(blast(porous));
+  stemmed_with_length.replace(stemmed_with_length.find("stemmed = false"), 15, "stemmed = true");
+  const auto ignored = scenario::parse_scenario(stemmed_with_length, "porous.toml").ignored;
+  EXPECT_NE(std::find(ignored.begin(), ignored.end(), "hole[0].column_length"), ignored.end());
   const scenario::Scenario s = scenario::parse_scenario(blast(porous), "porous.toml");
   EXPECT_TRUE(s.gas->porous_flow);
   EXPECT_DOUBLE_EQ(s.gas->eddy_viscosity, 0.1);
