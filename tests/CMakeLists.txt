@@ -17,6 +17,7 @@ foreach(module_dir ${unit_modules})
     add_executable(unit_${module} ${module_sources})
     target_link_libraries(unit_${module} PRIVATE brisance_${module} GTest::gtest_main)
     target_compile_definitions(unit_${module} PRIVATE BRISANCE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_include_directories(unit_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/, unit/<module>/ helpers
     gtest_discover_tests(unit_${module} TEST_PREFIX "${module}." PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1
                          ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:passive DISCOVERY_TIMEOUT 60)
   endif()

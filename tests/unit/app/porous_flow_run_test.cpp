@@ -15,69 +15,26 @@
 #include "core/error.hpp"
 #include "gas/porous_flow_gas.hpp"
 #include "scenario/scenario.hpp"
+#include "unit/app/blast_case.hpp"
 
 namespace brisance::app {
 namespace {
 
-/// Seed 001's sandstone and its joints (Table 1), the rock of every case here.
-const std::string seed001_rock = R"(
-[rock]
-density = "2825 kg/m3"
-youngs_modulus = "18 GPa"
-poisson_ratio = 0.17
-damping = 1.0
-[fracture]
-tensile_strength = "6 MPa"
-cohesion = "19 MPa"
-friction_angle = 40
-fracture_energy_mode_i = "200 J/m2"
-fracture_energy_mode_ii = "600 J/m2"
-joint_normal_penalty = "540 GPa"
-joint_shear_penalty = "540 GPa"
-contact_penalty = "78.2 GPa"
-sliding_friction_angle = 40
-)";
+using testing::blast_scenario;
+using testing::BlastText;
 
+/// The small blast with the [gas] table `gas`, its hole lined or not.
 std::string blast(const std::string& gas, bool liner = false) {
-  return std::string(R"(
-[domain]
-width = "1.2 m"
-height = "1.2 m"
-[[hole]]
-name = "blasthole"
-diameter = "100 mm"
-charge = "seed001"
-)") + (liner ? "liner = true\n" : "") +
-         R"(
-[explosive.seed001]
-base = "seed001"
-charge_diameter = "70 mm"
-peak_factor = 6
-[mesh]
-size_at_holes = "25 mm"
-size_max = "60 mm"
-)" + seed001_rock +
-         R"([boundary]
-left = "non_reflecting"
-right = "non_reflecting"
-top = "free"
-bottom = "non_reflecting"
-[run]
-end_time = "0.6 ms"
-[gas]
-)" + gas;
+  BlastText text;
+  text.hole = liner ? "liner = true\n" : "";
+  text.gas = gas;
+  return blast_scenario(text);
 }
 
 const std::string porous = "model = \"porous_flow\"\neddy_viscosity = \"0.1 Pa s\"\ncell_size = \"50 mm\"\n";
 
-struct Blast {
-  scenario::Scenario scenario;
-  fdem::Solver solver;
-  explicit Blast(const std::string& toml)
-      : scenario(scenario::parse_scenario(toml, "porous.toml")),
-        solver(scenario::build_model(scenario, scenario::build_mesh(scenario))) {
-    solver.set_time_step(scenario.run.time_step_safety * solver.stable_time_step().critical);
-  }
+struct Blast : verification::Case {
+  explicit Blast(const std::string& toml) : Case(toml, "porous.toml") {}
   const gas::PorousFlowGas& gas() const { return dynamic_cast<const gas::PorousFlowGas&>(*solver.gas()); }
 };
 
@@ -156,35 +113,14 @@ TEST(PorousFlowRun, ResumedRunGivesTheSameBits) {
 /// alone breaks no joint, and a 150 mm notch from its wall along +x (the radial zone's ray of
 /// edges, pre-broken): the broken joints after 2 ms with the given [gas] table or lined.
 std::size_t notch_breaks(const std::string& gas, bool liner, double& reach) {
-  std::string toml = std::string(R"(
-[domain]
-width = "1.2 m"
-height = "1.2 m"
-[[hole]]
-name = "blasthole"
-diameter = "100 mm"
-charge = "small"
-)") + (liner ? "liner = true\n" : "") +
-                     R"(
-[explosive.small]
-base = "seed001"
-charge_diameter = "40 mm"
-peak_factor = 1
-[mesh]
-pattern = "radial"
-radial_radius = "0.45 m"
-size_at_holes = "10 mm"
-size_max = "40 mm"
-)" + seed001_rock + R"([boundary]
-left = "non_reflecting"
-right = "non_reflecting"
-top = "non_reflecting"
-bottom = "non_reflecting"
-[run]
-end_time = "2 ms"
-[gas]
-)" + gas;
-  Blast b(toml);
+  BlastText text;
+  text.hole = liner ? "liner = true\n" : "";
+  text.explosive = "base = \"seed001\"\ncharge_diameter = \"40 mm\"\npeak_factor = 1\n";
+  text.mesh = "pattern = \"radial\"\nradial_radius = \"0.45 m\"\nsize_at_holes = \"10 mm\"\nsize_max = \"40 mm\"\n";
+  text.top = "non_reflecting";
+  text.end_time = "2 ms";
+  text.gas = gas;
+  Blast b(blast_scenario(text));
   const fracture::JointSet& joints = b.solver.joints();
   const fdem::NodeArrays& nodes = b.solver.nodes();
   std::vector<std::int32_t> notch;

@@ -9,31 +9,16 @@
 
 #include "core/error.hpp"
 #include "scenario/scenario.hpp"
+#include "unit/app/blast_case.hpp"
 
 namespace brisance::app {
 namespace {
 
+/// The small blast (unit/app/blast_case.hpp) cracking by Rankine softening, with more [fracture]
+/// lines and the [gas] table `gas`, all sides non-reflecting, 0.5 ms.
 std::string blast(const std::string& fracture_extra, const std::string& gas = "front_speed = \"200 m/s\"\n") {
-  return R"(
-[domain]
-width = "1.2 m"
-height = "1.2 m"
-[[hole]]
-name = "blasthole"
-diameter = "100 mm"
-charge = "seed001"
-[explosive.seed001]
-base = "seed001"
-charge_diameter = "70 mm"
-peak_factor = 6
-[mesh]
-size_at_holes = "25 mm"
-size_max = "60 mm"
-[rock]
-density = "2825 kg/m3"
-youngs_modulus = "18 GPa"
-poisson_ratio = 0.17
-damping = 1.0
+  testing::BlastText text;
+  text.rock = testing::damped_sandstone + R"(
 [fracture]
 model = "rankine"
 tensile_strength = "6 MPa"
@@ -42,26 +27,15 @@ joint_normal_penalty = "540 GPa"
 joint_shear_penalty = "540 GPa"
 contact_penalty = "78.2 GPa"
 sliding_friction_angle = 40
-)" + fracture_extra +
-         R"([boundary]
-left = "non_reflecting"
-right = "non_reflecting"
-top = "non_reflecting"
-bottom = "non_reflecting"
-[run]
-end_time = "0.5 ms"
-[gas]
-)" + gas;
+)" + fracture_extra;
+  text.top = "non_reflecting";
+  text.end_time = "0.5 ms";
+  text.gas = gas;
+  return testing::blast_scenario(text);
 }
 
-struct Blast {
-  scenario::Scenario scenario;
-  fdem::Solver solver;
-  explicit Blast(const std::string& toml)
-      : scenario(scenario::parse_scenario(toml, "rankine.toml")),
-        solver(scenario::build_model(scenario, scenario::build_mesh(scenario))) {
-    solver.set_time_step(scenario.run.time_step_safety * solver.stable_time_step().critical);
-  }
+struct Blast : verification::Case {
+  explicit Blast(const std::string& toml) : Case(toml, "rankine.toml") {}
   /// Runs to the end; returns |balance error| / external work there (the first microseconds of the
   /// pulse's rise carry a 1 % integration error of the wall load, with or without fracture).
   double run() {
