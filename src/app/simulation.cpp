@@ -325,6 +325,18 @@ nlohmann::json holes_summary(const scenario::Scenario& scenario) {
   for (const scenario::HoleSpec& hole : scenario.holes) {
     nlohmann::json entry = {{"x", hole.geometry.x},  {"y", hole.geometry.y}, {"diameter", hole.geometry.diameter},
                             {"charge", hole.charge}, {"delay", hole.delay},  {"liner", hole.liner}};
+    if (hole.geometry.shape == mesh::Hole::Shape::slot) {
+      entry.erase("diameter");
+      entry["shape"] = "slot";
+      entry["width"] = hole.geometry.diameter;
+      entry["bottom"] = hole.geometry.bottom;
+      entry["collar"] = hole.collar;
+      entry["stemming_length"] = hole.collar - hole.geometry.top;
+      entry["column_length"] = hole.column_length;
+      entry["stemmed"] = hole.stemmed;
+      entry["initiation"] = std::array{"bottom", "top", "simultaneous"}[static_cast<int>(hole.initiation)];
+      if (hole.detonation_velocity > 0.0) entry["detonation_velocity"] = hole.detonation_velocity;
+    }
     if (auto charge = scenario::resolve_charge(scenario, hole)) {
       entry["detonation_pressure"] = charge->detonation_pressure();
       entry["borehole_pressure"] = charge->borehole_pressure();

@@ -18,6 +18,17 @@
 
 namespace brisance::fdem {
 
+/// A charge column along which the detonation travels (a slot in an elevation section): the pulse
+/// reaches a wall edge at start_time + s/detonation_velocity, s the distance of the edge's
+/// midpoint (in the reference configuration) from `origin` along `direction`; an edge beyond the
+/// column (s outside [0, length]) carries no pulse, only the gas.
+struct ChargeColumn {
+  double origin_x = 0.0, origin_y = 0.0;        ///< the initiation point [m]
+  double direction_x = 0.0, direction_y = 1.0;  ///< unit vector along the column, away from the initiation
+  double length = 0.0;                          ///< [m]
+  double detonation_velocity = 0.0;             ///< [m/s]; 0: the whole column at once (infinite VOD)
+};
+
 /// A traction p(t − start_time) on a boundary group (a hole wall or a side), following
 /// the deformed geometry. Normal: a pressure pushing into the rock. Tangential: a shear traction
 /// along the boundary, counter-clockwise around the rock (along each edge a→b).
@@ -26,6 +37,8 @@ struct PressureLoad {
   explosive::PressureHistory history;
   double start_time = 0.0;  ///< delay [s]
   bool tangential = false;  ///< shear instead of normal pressure
+  /// A travelling detonation along a charge column; none: every edge from start_time.
+  std::optional<ChargeColumn> column{};
 };
 
 /// A hole whose detonation gas pressurises it and its cracks (gas/constant_front_gas.hpp).

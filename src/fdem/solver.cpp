@@ -6,11 +6,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 
 namespace brisance::fdem {
+namespace {
+
+/// When a travelling detonation reaches a wall edge [s after the load's start], or +∞ when the
+/// edge's midpoint lies beyond the column (ChargeColumn). The column's ends are included within
+/// a millionth of its length, so that the end faces of a slot's charge are loaded.
+double column_arrival(const ChargeColumn& column, const mesh::TriangleMesh& mesh, const std::array<std::int32_t, 2>& edge) {
+  const double mid_x = 0.5 * (mesh.x[edge[0]] + mesh.x[edge[1]]), mid_y = 0.5 * (mesh.y[edge[0]] + mesh.y[edge[1]]);
+  const double along = (mid_x - column.origin_x) * column.direction_x + (mid_y - column.origin_y) * column.direction_y;
+  const double tolerance = 1e-6 * column.length;
+  if (along < -tolerance || along > column.length + tolerance) return std::numeric_limits<double>::infinity();
+  return column.detonation_velocity > 0.0 ? std::clamp(along, 0.0, column.length) / column.detonation_velocity : 0.0;
+}
+
+}  // namespace
 
 Solver::Solver(ModelSetup setup) : setup_(std::move(setup)) {
   const std::string_view problem = material::elastic_material_problem(setup_.rock);
@@ -207,6 +222,7 @@ void Solver::build_boundary_conditions() {
   node_to_loaded_.assign(node_count, -1);
   for (const PressureLoad& load : setup_.loads) {
     auto& edges = load_edges_.emplace_back();
+    auto& arrival = load_edge_arrival_.emplace_back();
     const std::int32_t group = mesh.find_boundary(load.boundary);
     if (group < 0) throw InputError(fmt::format("load: the mesh has no boundary named '{}'", load.boundary));
     for (std::size_t e = 0; e < mesh.boundary_edges.size(); ++e) {
@@ -221,6 +237,7 @@ void Solver::build_boundary_conditions() {
         local[k] = node_to_loaded_[edge[k]];
       }
       edges.push_back(local);
+      if (load.column) arrival.push_back(load.start_time + column_arrival(*load.column, mesh, edge));
     }
   }
   load_fx_.assign(loaded_nodes_.size(), 0.0);
@@ -235,10 +252,20 @@ void Solver::apply_external_loads() {
   if (relaxing_) return;  // the holes stay unloaded while the in-situ stress settles
   for (std::size_t l = 0; l < setup_.loads.size(); ++l) {
     const PressureLoad& load = setup_.loads[l];
-    double pressure = explosive::evaluate(load.history, time_ - load.start_time);
-    if (!load_gas_pressure_.empty()) pressure = std::max(pressure, load_gas_pressure_[l]);
-    if (pressure == 0.0) continue;
-    for (const auto& [a, b] : load_edges_[l]) {
+    // The wall of a gas hole carries the larger of its pulse and the gas pressure (a side's load,
+    // without gas, may pull).
+    const bool gas_hole = !load_gas_pressure_.empty();
+    const auto with_gas = [&](double pulse) { return gas_hole ? std::max(pulse, load_gas_pressure_[l]) : pulse; };
+    const double uniform = with_gas(explosive::evaluate(load.history, time_ - load.start_time));
+    if (!load.column && uniform == 0.0) continue;
+    const auto& arrival = load_edge_arrival_[l];
+    for (std::size_t e = 0; e < load_edges_[l].size(); ++e) {
+      const auto [a, b] = load_edges_[l][e];
+      // A travelling detonation reaches each edge at its own time (never, beyond the column).
+      const double pressure =
+          !load.column ? uniform
+                       : with_gas(std::isfinite(arrival[e]) ? explosive::evaluate(load.history, time_ - arrival[e]) : 0.0);
+      if (pressure == 0.0) continue;
       const std::int32_t na = loaded_nodes_[a], nb = loaded_nodes_[b];
       // Force −p n L split equally: with n L = (dy, −dx) the pressure pushes into the rock;
       // a tangential traction acts along s L = (dx, dy).

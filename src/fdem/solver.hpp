@@ -355,9 +355,10 @@ private:
   std::vector<std::int32_t> loaded_nodes_;                            ///< nodes under any pressure load
   std::vector<std::int32_t> node_to_loaded_;                          ///< node → index in loaded_nodes_, or −1
   std::vector<std::vector<std::array<std::int32_t, 2>>> load_edges_;  ///< per load, edges as loaded-node indices
-  std::vector<double> load_fx_, load_fy_;                             ///< per loaded node, at the current step
-  std::vector<double> saved_vx_, saved_vy_;                           ///< v^{n−½} of loaded then dashpot nodes
-  std::vector<double> previous_vx_, previous_vy_;  ///< v^{n−½} of all nodes, on energy steps and while relaxing
+  std::vector<std::vector<double>> load_edge_arrival_;  ///< per load with a column, per edge: the pulse's start [s] (+∞: none)
+  std::vector<double> load_fx_, load_fy_;               ///< per loaded node, at the current step
+  std::vector<double> saved_vx_, saved_vy_;             ///< v^{n−½} of loaded then dashpot nodes
+  std::vector<double> previous_vx_, previous_vy_;       ///< v^{n−½} of all nodes, on energy steps and while relaxing
   std::vector<StaticNodalForce> static_forces_;
   std::unique_ptr<gas::GasModel> gas_;
   std::vector<std::int32_t> gas_hole_load_;                               ///< per gas hole: its load

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-/// Graded meshes of a rectangle or disc with circular holes by Gmsh, and reading Gmsh files.
+/// Graded meshes of a rectangle, disc or polygon with circular holes and slots by Gmsh, and reading Gmsh files.
 #include <fmt/format.h>
 #include <gmsh.h>
 #include <omp.h>
@@ -15,13 +15,11 @@
 
 #include "core/error.hpp"
 #include "mesh/mesh_generator.hpp"
+#include "mesh/mesh_request.hpp"
 #include "mesh/radial_pattern.hpp"
 
 namespace brisance::mesh {
 namespace {
-
-/// Estimated triangle count above which a request is taken for a unit mistake, not a mesh.
-constexpr double max_estimated_triangles = 5.0e7;
 
 /// Gmsh keeps one process-wide state, so at most one session may exist at a time.
 std::mutex& gmsh_mutex() {
@@ -189,78 +187,6 @@ TriangleMesh extract_model_mesh(const std::string& source) {
   return mesh;
 }
 
-/// Distance from a circle (centre, radius) to the domain's outer boundary [m], negative when it crosses it.
-double clearance_to_outer(const DomainShape& domain, double x, double y, double radius) {
-  return domain.kind == DomainShape::Kind::rectangle
-             ? std::min(0.5 * domain.width - std::abs(x), 0.5 * domain.height - std::abs(y)) - radius
-             : 0.5 * domain.diameter - std::hypot(x, y) - radius;
-}
-
-/// Throws InputError unless the domain, sizes and holes make a meshable geometry.
-void validate_request(const DomainShape& domain, const std::vector<Hole>& holes, const MeshSizing& sizing) {
-  const auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
-  if (sizing.algorithm != 1 && sizing.algorithm != 5 && sizing.algorithm != 6)
-    throw InputError(fmt::format("mesh algorithm {} is not one of Gmsh's 1 (MeshAdapt), 5 (Delaunay), 6 (frontal-Delaunay)",
-                                 sizing.algorithm));
-  double domain_area = 0.0;
-  std::vector<std::string> outer_names;
-  if (domain.kind == DomainShape::Kind::rectangle) {
-    if (!positive(domain.width) || !positive(domain.height))
-      throw InputError(
-          fmt::format("mesh: the rectangle's width and height must be positive, got {:g} × {:g} m", domain.width, domain.height));
-    domain_area = domain.width * domain.height;
-    outer_names = {"left", "right", "bottom", "top"};
-  } else {
-    if (!positive(domain.diameter))
-      throw InputError(fmt::format("mesh: the disc's diameter must be positive, got {:g} m", domain.diameter));
-    domain_area = 0.25 * std::numbers::pi * domain.diameter * domain.diameter;
-    outer_names = {"outer"};
-  }
-  if (!positive(sizing.size_max)) throw InputError(fmt::format("mesh: size_max must be positive, got {:g} m", sizing.size_max));
-  if (!holes.empty() && (!positive(sizing.size_at_holes) || sizing.size_at_holes > sizing.size_max))
-    throw InputError(fmt::format("mesh: size_at_holes must be positive and at most size_max ({:g} m), got {:g} m",
-                                 sizing.size_max, sizing.size_at_holes));
-  if (sizing.size_far != 0.0 && (!(sizing.size_far >= sizing.size_max) || !(sizing.refined_distance >= 0.0)))
-    throw InputError(
-        fmt::format("mesh: size_far must be at least size_max ({:g} m), got {:g} m, and refined_distance "
-                    "not negative, got {:g} m",
-                    sizing.size_max, sizing.size_far, sizing.refined_distance));
-  if (domain_area / (0.433 * sizing.size_max * sizing.size_max) > max_estimated_triangles)
-    throw InputError(
-        fmt::format("mesh: size_max {:g} m would need over {:g} triangles for a {:g} m^2 domain; check "
-                    "the units (sizes are in metres)",
-                    sizing.size_max, max_estimated_triangles, domain_area));
-
-  // A gap of one wall element keeps at least one row of triangles between neighbouring curves.
-  const double gap = sizing.size_at_holes;
-  for (std::size_t i = 0; i < holes.size(); ++i) {
-    const Hole& hole = holes[i];
-    if (hole.name.empty()) throw InputError(fmt::format("mesh: hole {} has no name", i + 1));
-    if (std::find(outer_names.begin(), outer_names.end(), hole.name) != outer_names.end())
-      throw InputError(fmt::format("mesh: hole '{}' has the name of an outer boundary group", hole.name));
-    if (!positive(hole.diameter))
-      throw InputError(fmt::format("mesh: hole '{}' must have a positive diameter, got {:g} m", hole.name, hole.diameter));
-    if (!std::isfinite(hole.x) || !std::isfinite(hole.y))
-      throw InputError(fmt::format("mesh: hole '{}' has a non-finite centre", hole.name));
-    const double radius = 0.5 * hole.diameter;
-    const double clearance = clearance_to_outer(domain, hole.x, hole.y, radius);
-    if (clearance < gap)
-      throw InputError(
-          fmt::format("mesh: hole '{}' (centre ({:g}, {:g}) m, diameter {:g} m) is not inside the domain "
-                      "with a gap of at least size_at_holes = {:g} m to its outer boundary (gap {:g} m)",
-                      hole.name, hole.x, hole.y, hole.diameter, gap, clearance));
-    for (std::size_t j = 0; j < i; ++j) {
-      const Hole& other = holes[j];
-      if (other.name == hole.name) throw InputError(fmt::format("mesh: two holes are named '{}'", hole.name));
-      const double separation = std::hypot(hole.x - other.x, hole.y - other.y) - radius - 0.5 * other.diameter;
-      if (separation < 0.0) throw InputError(fmt::format("mesh: holes '{}' and '{}' overlap", other.name, hole.name));
-      if (separation < gap)
-        throw InputError(fmt::format("mesh: holes '{}' and '{}' are {:g} m apart, closer than size_at_holes = {:g} m", other.name,
-                                     hole.name, separation, gap));
-    }
-  }
-}
-
 /// Throws InputError unless every radial zone lies inside the domain and clear of the others,
 /// with a gap of size_at_holes (validate_request's rule for the holes themselves).
 void validate_zones(const DomainShape& domain, const std::vector<Hole>& holes, const std::vector<RadialZone>& zones,
@@ -268,6 +194,8 @@ void validate_zones(const DomainShape& domain, const std::vector<Hole>& holes, c
   const double gap = sizing.size_at_holes;
   for (std::size_t i = 0; i < zones.size(); ++i) {
     const Hole& hole = holes[i];
+    if (hole.shape != Hole::Shape::circle)
+      throw InputError(fmt::format("mesh: hole '{}' is a slot; a radial pattern needs circular holes", hole.name));
     const double outer = zones[i].ring_radius.back();
     if (clearance_to_outer(domain, hole.x, hole.y, outer) < gap)
       throw InputError(
@@ -319,27 +247,45 @@ void build_model(const DomainShape& domain, const std::vector<Hole>& holes, cons
   gmsh::model::add("brisance");
   std::vector<int> loops;
   std::vector<std::pair<std::vector<int>, std::string>> groups;
-  if (domain.kind == DomainShape::Kind::rectangle) {
-    const double half_width = 0.5 * domain.width, half_height = 0.5 * domain.height;
-    const int lower_left = geo::addPoint(-half_width, -half_height, 0.0);
-    const int lower_right = geo::addPoint(half_width, -half_height, 0.0);
-    const int upper_right = geo::addPoint(half_width, half_height, 0.0);
-    const int upper_left = geo::addPoint(-half_width, half_height, 0.0);
-    const int bottom = geo::addLine(lower_left, lower_right);
-    const int right = geo::addLine(lower_right, upper_right);
-    const int top = geo::addLine(upper_right, upper_left);
-    const int left = geo::addLine(upper_left, lower_left);
-    loops.push_back(geo::addCurveLoop({bottom, right, top, left}));
-    groups = {{{left}, "left"}, {{right}, "right"}, {{bottom}, "bottom"}, {{top}, "top"}};
-  } else {
+  // Lines of each group in order of first appearance, so that the groups' order is the sides'.
+  const auto add_to_group = [&groups](int line, const std::string& name) {
+    auto found = std::find_if(groups.begin(), groups.end(), [&](const auto& group) { return group.second == name; });
+    if (found == groups.end()) found = groups.insert(groups.end(), {{}, name});
+    found->first.push_back(line);
+  };
+  std::vector<double> hole_curves;
+  const auto add_polygon = [&](const std::vector<Point>& points, const std::vector<std::string>& names) {
+    std::vector<int> corners, lines;
+    for (const Point& p : points) corners.push_back(geo::addPoint(p[0], p[1], 0.0));
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      lines.push_back(geo::addLine(corners[i], corners[(i + 1) % corners.size()]));
+      add_to_group(lines.back(), names[i]);
+      const bool wall = std::any_of(holes.begin(), holes.end(), [&](const Hole& hole) { return hole.name == names[i]; });
+      if (wall) hole_curves.push_back(lines.back());
+    }
+    loops.push_back(geo::addCurveLoop(lines));
+  };
+  if (domain.kind == DomainShape::Kind::disc) {
     const std::vector<int> arcs = add_circle(0.0, 0.0, 0.5 * domain.diameter);
     loops.push_back(geo::addCurveLoop(arcs));
     groups = {{arcs, "outer"}};
+  } else {
+    // A rectangle's groups keep the order they always had.
+    if (domain.kind == DomainShape::Kind::rectangle)
+      for (const char* side : {"left", "right", "bottom", "top"}) groups.emplace_back(std::vector<int>{}, side);
+    OuterPolygon outer = outer_polygon(domain);
+    cut_open_slots(outer, holes, sizing.size_at_holes);
+    add_polygon(outer.points, outer.side_names);
   }
-  std::vector<double> hole_curves;
   std::size_t points_per_curve = 20;
   for (std::size_t h = 0; h < holes.size(); ++h) {
     const Hole& hole = holes[h];
+    if (hole.shape == Hole::Shape::slot) {
+      if (!hole.open) add_polygon(slot_outline(hole), std::vector<std::string>(4, hole.name));
+      const double longest = std::max(hole.top - hole.bottom, hole.diameter);
+      points_per_curve = std::max(points_per_curve, static_cast<std::size_t>(std::ceil(5.0 * longest / sizing.size_at_holes)));
+      continue;
+    }
     // The wall circle measures the size field's distance; with a radial zone the mesh's hole is
     // the zone's outer polygon instead, and the circle stays out of the surface.
     const std::vector<int> arcs = add_circle(hole.x, hole.y, 0.5 * hole.diameter);

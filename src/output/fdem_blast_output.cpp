@@ -11,7 +11,7 @@ namespace brisance::output {
 
 analysis::BlastDomain fdem_blast_domain(const scenario::Scenario& scenario, const fdem::Solver& solver) {
   const fdem::NodeArrays& nodes = solver.nodes();
-  if (scenario.domain.kind != mesh::DomainShape::Kind::rectangle || nodes.x0.empty()) return analysis::BlastDomain::disc();
+  if (scenario.domain.kind == mesh::DomainShape::Kind::disc || nodes.x0.empty()) return analysis::BlastDomain::disc();
   const auto [low_x, high_x] = std::minmax_element(nodes.x0.begin(), nodes.x0.end());
   const auto [low_y, high_y] = std::minmax_element(nodes.y0.begin(), nodes.y0.end());
   return analysis::BlastDomain::box(*low_x, *low_y, *high_x, *high_y);

@@ -14,7 +14,7 @@ BlastSpec read_blast_spec(const ScenarioDocument& document, const Scenario& scen
   const Section blast = document.section("blast");
   if (auto side = blast.optional_string("free_face")) {
     if (scenario.domain.kind != mesh::DomainShape::Kind::rectangle)
-      blast.fail("free_face", "a disc has no plane free face; 'free_face' needs a rectangle");
+      blast.fail("free_face", "'free_face' names a side of a rectangle (the burden is measured square to it)");
     for (const auto& [name, kind] : scenario.boundaries)
       if (name == *side && kind != core::BoundaryKind::free)
         blast.fail("free_face", fmt::format("the free face '{}' has [boundary] {} = \"{}\"; a free face must be "

@@ -34,7 +34,8 @@ FdemJointNetwork network_on_joints(const Scenario& scenario, const std::vector<s
 
 dfn::JointDomain fdem_joint_domain(const Scenario& scenario, const std::vector<double>& x, const std::vector<double>& y) {
   const bool rectangle = scenario.domain.kind == mesh::DomainShape::Kind::rectangle;
-  if (!scenario.mesh.file) {
+  // A polygon's joints are traced over the box around its nodes, like a mesh file's.
+  if (!scenario.mesh.file && scenario.domain.kind != mesh::DomainShape::Kind::polygon) {
     if (rectangle)
       return dfn::JointDomain::box(-0.5 * scenario.domain.width, -0.5 * scenario.domain.height, 0.5 * scenario.domain.width,
                                    0.5 * scenario.domain.height);

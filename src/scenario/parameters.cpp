@@ -42,7 +42,7 @@ const ParameterDeclaration* ParameterSchema::find(std::string_view generic_path)
 
 void ParameterSchema::print_reference(std::ostream& out) const {
   const auto unit_of = [](const ParameterDeclaration& d) {
-    const bool numeric = d.kind == ValueKind::number || d.kind == ValueKind::number_array;
+    const bool numeric = d.kind == ValueKind::number || d.kind == ValueKind::number_array || d.kind == ValueKind::point_array;
     return numeric ? std::string(si_unit(d.dimension)) : std::string();
   };
   const auto default_of = [](const ParameterDeclaration& d) {
@@ -153,6 +153,14 @@ double Section::number(std::string_view key) const {
   return value ? *value : (missing(key), 0.0);
 }
 
+double Section::positive(std::string_view key) const {
+  const double value = number(key);
+  if (!(value > 0.0)) {
+    fail(key, fmt::format("'{}' must be positive (got {})", key, value));
+  }
+  return value;
+}
+
 std::int64_t Section::integer(std::string_view key) const {
   toml::table holder;
   const toml::node* node = lookup(key, ValueKind::integer, holder).first;
@@ -188,6 +196,32 @@ std::vector<double> Section::numbers(std::string_view key) const {
   for (const auto& entry : *node->as_array()) {
     values.push_back(*to_si(entry, declaration->dimension, why));
   }
+  return values;
+}
+
+std::vector<std::array<double, 2>> Section::points(std::string_view key) const {
+  toml::table holder;
+  const auto [node, declaration] = lookup(key, ValueKind::point_array, holder);
+  if (node == nullptr) {
+    missing(key);
+  }
+  std::vector<std::array<double, 2>> values;
+  std::string why;
+  for (const auto& entry : *node->as_array()) {
+    const toml::array& pair = *entry.as_array();
+    values.push_back({*to_si(*pair.get(0), declaration->dimension, why), *to_si(*pair.get(1), declaration->dimension, why)});
+  }
+  return values;
+}
+
+std::vector<std::string> Section::strings(std::string_view key) const {
+  toml::table holder;
+  const toml::node* node = lookup(key, ValueKind::string_array, holder).first;
+  if (node == nullptr) {
+    missing(key);
+  }
+  std::vector<std::string> values;
+  for (const auto& entry : *node->as_array()) values.push_back(entry.as_string()->get());
   return values;
 }
 

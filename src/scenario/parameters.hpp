@@ -7,6 +7,7 @@
 /// `brisance --list-parameters` prints the reference generated from the same declarations.
 /// Generic paths: "rock.youngs_modulus" (a table key), "hole[].x" (a key of every table in the
 /// array of tables [[hole]]), "explosive.*.density" (a key of every sub-table [explosive.NAME]).
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -35,6 +36,8 @@ enum class ValueKind {
   string,        ///< string, optionally one of `choices`
   boolean,       ///< true / false
   number_array,  ///< array of numbers (each may be a string with a unit)
+  point_array,   ///< array of [x, y] pairs of numbers (each may be a string with a unit)
+  string_array,  ///< array of strings, each optionally one of `choices`
 };
 
 /// One declared scenario key.
@@ -74,12 +77,16 @@ public:
   /// True when the key is written in the file (defaults do not count).
   bool has(std::string_view key) const;
   double number(std::string_view key) const;
+  /// number(key), which must be strictly positive (InputError "'key' must be positive (got v)").
+  double positive(std::string_view key) const;
   std::optional<double> optional_number(std::string_view key) const;  ///< written value or default, else none
   std::int64_t integer(std::string_view key) const;
   std::string string(std::string_view key) const;
   std::optional<std::string> optional_string(std::string_view key) const;
   bool boolean(std::string_view key) const;
   std::vector<double> numbers(std::string_view key) const;
+  std::vector<std::array<double, 2>> points(std::string_view key) const;
+  std::vector<std::string> strings(std::string_view key) const;
   /// "scenario.toml:12:5 (hole[2].x)" for the key, the table's own location "scenario.toml:3:1 (hole[2])"
   /// if the key is absent, just "scenario.toml" if the table is absent too, and
   /// "scenario.toml (override 'hole.2.x=3')" for a value set by an override.

@@ -127,6 +127,11 @@ std::string expectation(const ParameterDeclaration& declaration) {
     case ValueKind::integer: return "expected an integer";
     case ValueKind::boolean: return "expected true or false";
     case ValueKind::number_array: return "expected a number or an array, each entry " + number_expectation(declaration.dimension);
+    case ValueKind::point_array:
+      return "expected an array of [x, y] pairs, each coordinate " + number_expectation(declaration.dimension);
+    case ValueKind::string_array:
+      return declaration.choices.empty() ? std::string("expected an array of strings")
+                                         : "expected an array of strings, each one of: " + comma_list(declaration.choices);
     case ValueKind::string:
       return declaration.choices.empty() ? std::string("expected a string")
                                          : "expected one of: " + comma_list(declaration.choices);
@@ -197,6 +202,44 @@ std::string check_value(const toml::node& node, const ParameterDeclaration& decl
       }
       return "";
     }
+    case ValueKind::point_array: {
+      const auto* array = node.as_array();
+      if (array == nullptr) {
+        return expectation(declaration) + "; got " + describe(node);
+      }
+      for (std::size_t i = 0; i < array->size(); ++i) {
+        const auto* pair = array->get(i)->as_array();
+        if (pair == nullptr || pair->size() != 2) {
+          return fmt::format("entry {}: expected an [x, y] pair; got {}", i,
+                             pair == nullptr ? describe(*array->get(i)) : fmt::format("an array of {} values", pair->size()));
+        }
+        for (std::size_t k = 0; k < 2; ++k) {
+          if (!to_si(*pair->get(k), declaration.dimension, why)) {
+            return fmt::format("entry {}: {}", i, why);
+          }
+        }
+      }
+      return "";
+    }
+    case ValueKind::string_array: {
+      const auto* array = node.as_array();
+      if (array == nullptr) {
+        return expectation(declaration) + "; got " + describe(node);
+      }
+      const auto& choices = declaration.choices;
+      for (std::size_t i = 0; i < array->size(); ++i) {
+        const auto* text = array->get(i)->as_string();
+        if (text == nullptr) {
+          return fmt::format("entry {}: expected a string; got {}", i, describe(*array->get(i)));
+        }
+        if (!choices.empty() && std::find(choices.begin(), choices.end(), text->get()) == choices.end()) {
+          const std::string* near = closest(text->get(), choices);
+          return fmt::format("entry {}: \"{}\" is not valid; expected one of: {}{}", i, text->get(), comma_list(choices),
+                             near != nullptr ? fmt::format(" (did you mean \"{}\"?)", *near) : std::string());
+        }
+      }
+      return "";
+    }
   }
   return "";
 }
@@ -249,13 +292,15 @@ std::optional<toml::table> default_node(const ParameterDeclaration& declaration)
 
 /// "number", "integer", "string", "boolean", "number[]".
 std::string_view kind_name(ValueKind kind) {
-  static constexpr std::array<std::string_view, 5> names{"number", "integer", "string", "boolean", "number[]"};
+  static constexpr std::array<std::string_view, 7> names{"number",   "integer", "string",  "boolean",
+                                                         "number[]", "point[]", "string[]"};
   return names[static_cast<std::size_t>(kind)];
 }
 
 /// "(length, m)", "(angle, deg)", "(string)" for missing-key messages.
 std::string kind_note(const ParameterDeclaration& declaration) {
-  const bool numeric = declaration.kind == ValueKind::number || declaration.kind == ValueKind::number_array;
+  const bool numeric = declaration.kind == ValueKind::number || declaration.kind == ValueKind::number_array ||
+                       declaration.kind == ValueKind::point_array;
   if (!numeric || declaration.dimension == Dimension::dimensionless) {
     return fmt::format("({})", kind_name(declaration.kind));
   }

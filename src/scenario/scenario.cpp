@@ -12,17 +12,11 @@
 #include "mesh/radial_pattern.hpp"
 #include "scenario/fdem_joints.hpp"
 #include "scenario/porous_flow_setup.hpp"
+#include "scenario/scenario_geometry.hpp"
 #include "scenario/scenario_joints.hpp"
 
 namespace brisance::scenario {
 namespace {
-
-/// Number that must be strictly positive.
-double positive(const Section& section, std::string_view key) {
-  const double value = section.number(key);
-  if (!(value > 0.0)) section.fail(key, fmt::format("'{}' must be positive (got {})", key, value));
-  return value;
-}
 
 explosive::PressureHistory read_pressure(const Section& p) {
   const std::string shape = p.string("shape");
@@ -35,9 +29,9 @@ explosive::PressureHistory read_pressure(const Section& p) {
       if (!(table.time[i] > table.time[i - 1])) p.fail("time", "'time' must be strictly increasing");
     return table;
   }
-  if (shape == explosive::ExponentialPulse::key) return explosive::ExponentialPulse{p.number("peak"), positive(p, "rise_time")};
+  if (shape == explosive::ExponentialPulse::key) return explosive::ExponentialPulse{p.number("peak"), p.positive("rise_time")};
   if (shape == explosive::PowerExponentialPulse::key)
-    return explosive::PowerExponentialPulse{p.number("amplitude"), positive(p, "exponent"), positive(p, "decay_rate")};
+    return explosive::PowerExponentialPulse{p.number("amplitude"), p.positive("exponent"), p.positive("decay_rate")};
   const std::vector<double> value = p.numbers("value");
   if (value.size() != 1) p.fail("value", "a step pressure takes one 'value' (the final pressure)");
   const double ramp = p.number("ramp_time");
@@ -58,19 +52,19 @@ explosive::ChapmanJouguetCharge read_explosive(const Section& e) {
     charge.density = entry->density;
     charge.detonation_velocity = entry->detonation_velocity;
   }
-  if (e.has("density") || charge.density == 0.0) charge.density = positive(e, "density");
+  if (e.has("density") || charge.density == 0.0) charge.density = e.positive("density");
   if (e.has("detonation_velocity") || charge.detonation_velocity == 0.0)
-    charge.detonation_velocity = positive(e, "detonation_velocity");
-  charge.gamma = positive(e, "gamma");
+    charge.detonation_velocity = e.positive("detonation_velocity");
+  charge.gamma = e.positive("gamma");
   charge.adiabatic_expansion = e.boolean("adiabatic_expansion");
   charge.charge_diameter = e.optional_number("charge_diameter").value_or(0.0);
-  charge.peak_factor = positive(e, "peak_factor");
-  charge.rise_time = positive(e, "rise_time");
+  charge.peak_factor = e.positive("peak_factor");
+  charge.rise_time = e.positive("rise_time");
   const std::string pulse = e.string("pulse");
   charge.pulse = pulse == explosive::wall_pulse_names[1] ? explosive::WallPulse::seed004 : explosive::WallPulse::seed001;
   if (e.has("fall_time")) {
     if (charge.pulse != explosive::WallPulse::seed004) e.fail("fall_time", "'fall_time' applies to pulse = \"seed004\" only");
-    charge.fall_time = positive(e, "fall_time");
+    charge.fall_time = e.positive("fall_time");
   }
   return charge;
 }
@@ -80,8 +74,8 @@ explosive::ChapmanJouguetCharge read_explosive(const Section& e) {
 BondedParticleSpec read_bonded_particles(const ScenarioDocument& document, const Scenario& scenario) {
   const Section b = document.section("bonded_particles");
   BondedParticleSpec spec;
-  spec.radius_min = positive(b, "radius_min");
-  spec.radius_max = positive(b, "radius_max");
+  spec.radius_min = b.positive("radius_min");
+  spec.radius_max = b.positive("radius_max");
   if (spec.radius_min > spec.radius_max)
     b.fail("radius_min",
            fmt::format("'radius_min' ({} m) must not exceed 'radius_max' ({} m)", spec.radius_min, spec.radius_max));
@@ -92,18 +86,18 @@ BondedParticleSpec read_bonded_particles(const ScenarioDocument& document, const
   if (seed < 0) b.fail("seed", "'seed' must not be negative");
   spec.seed = static_cast<std::uint64_t>(seed);
   spec.carve_holes = b.string("holes") == "carved";
-  if (b.has("packing_modulus")) spec.packing_modulus = positive(b, "packing_modulus");
+  if (b.has("packing_modulus")) spec.packing_modulus = b.positive("packing_modulus");
   dem::DemParameters& parameters = spec.parameters;
-  parameters.contact.youngs_modulus = positive(b, "contact_modulus");
-  parameters.contact.stiffness_ratio = positive(b, "contact_stiffness_ratio");
+  parameters.contact.youngs_modulus = b.positive("contact_modulus");
+  parameters.contact.stiffness_ratio = b.positive("contact_stiffness_ratio");
   parameters.contact.friction_coefficient = b.number("friction_coefficient");
   if (parameters.contact.friction_coefficient < 0.0)
     b.fail("friction_coefficient", "'friction_coefficient' must not be negative");
-  parameters.bond.youngs_modulus = positive(b, "bond_modulus");
-  parameters.bond.stiffness_ratio = positive(b, "bond_stiffness_ratio");
-  parameters.bond.radius_multiplier = positive(b, "bond_radius_multiplier");
-  parameters.bond.tensile_strength = positive(b, "bond_tensile_strength");
-  parameters.bond.shear_strength = positive(b, "bond_shear_strength");
+  parameters.bond.youngs_modulus = b.positive("bond_modulus");
+  parameters.bond.stiffness_ratio = b.positive("bond_stiffness_ratio");
+  parameters.bond.radius_multiplier = b.positive("bond_radius_multiplier");
+  parameters.bond.tensile_strength = b.positive("bond_tensile_strength");
+  parameters.bond.shear_strength = b.positive("bond_shear_strength");
   parameters.damping = b.number("damping");
   if (!(parameters.damping >= 0.0 && parameters.damping < 1.0))
     b.fail("damping", fmt::format("'damping' must lie in [0, 1) (got {})", parameters.damping));
@@ -159,35 +153,18 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   // With a mesh file the domain's size comes from the file; [domain] then only names the shape.
   const bool from_file = !particles && document.section("mesh").optional_string("file").has_value();
   const Section domain = document.section("domain");
-  if (domain.string("shape") == "rectangle") {
-    scenario.domain = {mesh::DomainShape::Kind::rectangle, from_file ? 0.0 : positive(domain, "width"),
-                       from_file ? 0.0 : positive(domain, "height"), 0.0};
+  const std::string shape = domain.string("shape");
+  if (shape == "rectangle") {
+    scenario.domain = {mesh::DomainShape::Kind::rectangle, from_file ? 0.0 : domain.positive("width"),
+                       from_file ? 0.0 : domain.positive("height"), 0.0};
+  } else if (shape == "disc") {
+    scenario.domain = {mesh::DomainShape::Kind::disc, 0.0, 0.0, from_file ? 0.0 : domain.positive("diameter")};
   } else {
-    scenario.domain = {mesh::DomainShape::Kind::disc, 0.0, 0.0, from_file ? 0.0 : positive(domain, "diameter")};
+    scenario.domain = read_polygon(domain, from_file || particles);
   }
 
   std::set<std::string> hole_names;
-  for (const Section& h : document.array("hole")) {
-    HoleSpec hole;
-    hole.geometry = {h.string("name"), h.number("x"), h.number("y"), positive(h, "diameter")};
-    if (!hole_names.insert(hole.geometry.name).second)
-      h.fail("name", fmt::format("a hole named '{}' already exists", hole.geometry.name));
-    hole.charge = h.string("charge");
-    hole.delay = h.number("delay");
-    if (hole.delay < 0.0) h.fail("delay", "'delay' must not be negative");
-    hole.liner = h.boolean("liner");
-    hole.stemmed = h.boolean("stemmed");
-    if (!hole.stemmed) {
-      hole.column_length = positive(h, "column_length");
-      // Only the porous flow's chambers hold a hole's gas as a mass that can leave by the collar.
-      if (!document.has_section("gas") || !document.section("gas").boolean("enabled") ||
-          document.section("gas").string("model") != "porous_flow")
-        h.fail("stemmed", "'stemmed = false' (a venting collar) needs [gas] model = \"porous_flow\"");
-    } else if (h.has("column_length")) {
-      scenario.ignored.push_back(fmt::format("hole[{}].column_length", scenario.holes.size()));  // read only when unstemmed
-    }
-    scenario.holes.push_back(std::move(hole));
-  }
+  for (const Section& h : document.array("hole")) scenario.holes.push_back(read_hole(document, h, scenario, hole_names));
 
   scenario.joint_sets = read_joint_sets(document);
   // [fracture] on: cohesive joints between all triangles (FDEM only).
@@ -200,12 +177,12 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     if (auto file_name = m.optional_string("file")) {
       scenario.mesh.file = file.parent_path() / *file_name;
     } else {
-      scenario.mesh.sizing.size_max = positive(m, "size_max");
-      scenario.mesh.sizing.size_at_holes = m.has("size_at_holes") ? positive(m, "size_at_holes") : scenario.mesh.sizing.size_max;
+      scenario.mesh.sizing.size_max = m.positive("size_max");
+      scenario.mesh.sizing.size_at_holes = m.has("size_at_holes") ? m.positive("size_at_holes") : scenario.mesh.sizing.size_max;
       if (scenario.mesh.sizing.size_at_holes > scenario.mesh.sizing.size_max)
         m.fail("size_at_holes", "'size_at_holes' must not exceed 'size_max'");
       if (m.has("size_far")) {
-        scenario.mesh.sizing.size_far = positive(m, "size_far");
+        scenario.mesh.sizing.size_far = m.positive("size_far");
         if (scenario.mesh.sizing.size_far < scenario.mesh.sizing.size_max)
           m.fail("size_far", "'size_far' must not be below 'size_max'");
         if (!m.has("refined_distance"))
@@ -233,7 +210,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
         m.fail("pattern", "a radial pattern needs a gmsh mesh (no mesh file, not structured) and at least one hole");
       double largest = 0.0;
       for (const HoleSpec& hole : scenario.holes) largest = std::max(largest, hole.geometry.diameter);
-      scenario.mesh.sizing.radial_radius = m.has("radial_radius") ? positive(m, "radial_radius") : 10.0 * largest;
+      scenario.mesh.sizing.radial_radius = m.has("radial_radius") ? m.positive("radial_radius") : 10.0 * largest;
       for (const HoleSpec& hole : scenario.holes)
         if (scenario.mesh.sizing.radial_radius < 0.5 * hole.geometry.diameter + scenario.mesh.sizing.size_at_holes)
           m.fail("radial_radius", fmt::format("'radial_radius' must reach at least size_at_holes beyond the wall of hole '{}'",
@@ -247,9 +224,9 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   }
 
   const Section rock = document.section("rock");
-  scenario.rock.density = positive(rock, "density");
+  scenario.rock.density = rock.positive("density");
   if (!particles) {
-    scenario.rock.youngs_modulus = positive(rock, "youngs_modulus");
+    scenario.rock.youngs_modulus = rock.positive("youngs_modulus");
     scenario.rock.poisson_ratio = rock.number("poisson_ratio");
     scenario.rock.plane =
         rock.string("plane") == "strain" ? material::PlaneAssumption::strain : material::PlaneAssumption::stress;
@@ -258,22 +235,22 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
 
     scenario.damping_ratio = rock.number("damping");
     if (scenario.damping_ratio < 0.0) rock.fail("damping", "'damping' must not be negative");
-    if (rock.has("damping_length")) scenario.damping_length = positive(rock, "damping_length");
+    if (rock.has("damping_length")) scenario.damping_length = rock.positive("damping_length");
   }
 
   if (document.has_section("gas") && document.section("gas").boolean("enabled")) {
     const Section g = document.section("gas");
     GasSpec gas;
-    gas.front_speed = positive(g, "front_speed");
+    gas.front_speed = g.positive("front_speed");
     gas.porous_flow = g.string("model") == "porous_flow";
     if (gas.porous_flow) {
       if (!g.has("eddy_viscosity"))
         g.fail("model",
                "[gas] model = \"porous_flow\" needs 'eddy_viscosity' (the turbulent mu_t of seed 000 eqs. 3.6-3.7, "
                "e.g. \"0.1 Pa s\"; the seed gives no value)");
-      gas.eddy_viscosity = positive(g, "eddy_viscosity");
-      if (g.has("cell_size")) gas.cell_size = positive(g, "cell_size");
-      gas.atmospheric_pressure = positive(g, "atmospheric_pressure");
+      gas.eddy_viscosity = g.positive("eddy_viscosity");
+      if (g.has("cell_size")) gas.cell_size = g.positive("cell_size");
+      gas.atmospheric_pressure = g.positive("atmospheric_pressure");
       gas.implicit = g.string("time_integration") == "implicit";
       gas.residual_aperture = g.number("residual_aperture");
       if (gas.residual_aperture < 0.0) g.fail("residual_aperture", "'residual_aperture' must not be negative");
@@ -288,8 +265,8 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     if (f.string("model") == "rankine") {
       // Seed 000: cracks form in the triangles; the joints are elastic glue until one is released.
       parameters.model = fracture::FractureModel::rankine;
-      parameters.rankine.tensile_strength = positive(f, "tensile_strength");
-      parameters.rankine.fracture_energy = positive(f, "fracture_energy_mode_i");
+      parameters.rankine.tensile_strength = f.positive("tensile_strength");
+      parameters.rankine.fracture_energy = f.positive("fracture_energy_mode_i");
       parameters.rankine.length = f.string("characteristic_length") == "sqrt_area" ? fracture::CharacteristicLength::sqrt_area
                                                                                    : fracture::CharacteristicLength::projected;
       parameters.strength = {parameters.rankine.tensile_strength, parameters.rankine.tensile_strength, 0.0};
@@ -298,15 +275,15 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
       for (const char* key : {"cohesion", "friction_angle", "fracture_energy_mode_ii", "softening"})
         if (f.has(key)) scenario.ignored.push_back(std::string("fracture.") + key);
     } else {
-      parameters.strength = {positive(f, "tensile_strength"), positive(f, "cohesion"), std::tan(f.number("friction_angle"))};
+      parameters.strength = {f.positive("tensile_strength"), f.positive("cohesion"), std::tan(f.number("friction_angle"))};
       if (!(f.number("friction_angle") >= 0.0 && f.number("friction_angle") < M_PI / 2))
         f.fail("friction_angle", "'friction_angle' must lie in [0, 90) degrees");
-      parameters.constants.fracture_energy_mode_i = positive(f, "fracture_energy_mode_i");
-      parameters.constants.fracture_energy_mode_ii = positive(f, "fracture_energy_mode_ii");
+      parameters.constants.fracture_energy_mode_i = f.positive("fracture_energy_mode_i");
+      parameters.constants.fracture_energy_mode_ii = f.positive("fracture_energy_mode_ii");
       if (f.has("characteristic_length")) scenario.ignored.push_back("fracture.characteristic_length");
     }
-    parameters.constants.normal_penalty = positive(f, "joint_normal_penalty");
-    parameters.constants.shear_penalty = positive(f, "joint_shear_penalty");
+    parameters.constants.normal_penalty = f.positive("joint_normal_penalty");
+    parameters.constants.shear_penalty = f.positive("joint_shear_penalty");
     parameters.constants.curve =
         f.string("softening") == "linear" ? fracture::SofteningCurve::linear : fracture::SofteningCurve::munjiza;
     parameters.constants.softening_area = fracture::softening_integral(parameters.constants.curve);
@@ -315,7 +292,7 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     parameters.seed = static_cast<std::uint64_t>(f.integer("seed"));
     scenario.fracture = parameters;
     contact::ContactParameters contact;
-    contact.penalty = positive(f, "contact_penalty");
+    contact.penalty = f.positive("contact_penalty");
     contact.friction_angle = f.number("sliding_friction_angle");
     if (!(contact.friction_angle >= 0.0 && contact.friction_angle < M_PI / 2))
       f.fail("sliding_friction_angle", "'sliding_friction_angle' must lie in [0, 90) degrees");
@@ -323,17 +300,28 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   }
 
   const Section boundary = document.section("boundary");
-  const bool rectangle = scenario.domain.kind == mesh::DomainShape::Kind::rectangle;
-  for (const char* side : {"left", "right", "top", "bottom", "outer"}) {
+  const auto domain_kind = scenario.domain.kind;
+  const bool rectangle = domain_kind == mesh::DomainShape::Kind::rectangle;
+  const std::vector<std::string>& polygon_sides = scenario.domain.side_names;
+  for (const std::string_view side_view : boundary_side_names) {
+    const std::string side(side_view);
+    const bool rectangle_side = side == "left" || side == "right" || side == "top" || side == "bottom";
     const bool applies =
-        scenario.mesh.file || (rectangle ? std::string_view(side) != "outer" : std::string_view(side) == "outer");
+        scenario.mesh.file || (domain_kind == mesh::DomainShape::Kind::polygon
+                                   ? std::find(polygon_sides.begin(), polygon_sides.end(), side) != polygon_sides.end()
+                                   : (rectangle ? rectangle_side : side == "outer"));
     if (!applies) {
-      if (boundary.has(side)) boundary.fail(side, fmt::format("a {} has no '{}' side", rectangle ? "rectangle" : "disc", side));
+      if (boundary.has(side))
+        boundary.fail(side, fmt::format("a {} has no '{}' side",
+                                        rectangle                                      ? "rectangle"
+                                        : domain_kind == mesh::DomainShape::Kind::disc ? "disc"
+                                                                                       : "polygon with these 'sides'",
+                                        side));
       continue;
     }
-    const std::string kind = boundary.string(side);
-    scenario.locations[std::string("boundary.") + side] = boundary.where(side);
-    const auto* found = std::find(std::begin(core::boundary_kind_names), std::end(core::boundary_kind_names), kind);
+    const std::string condition = boundary.string(side);
+    scenario.locations["boundary." + side] = boundary.where(side);
+    const auto* found = std::find(std::begin(core::boundary_kind_names), std::end(core::boundary_kind_names), condition);
     scenario.boundaries.emplace_back(side, static_cast<core::BoundaryKind>(found - std::begin(core::boundary_kind_names)));
   }
 
@@ -365,12 +353,12 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
     const Section s = document.section("in_situ");
     InSituSpec in_situ;
     in_situ.stress = {s.number("horizontal"), s.number("vertical"), s.number("shear"), s.number("vertical_gradient"), 0.0};
-    in_situ.velocity_ratio = positive(s, "velocity_ratio");
+    in_situ.velocity_ratio = s.positive("velocity_ratio");
     if (s.has("ramp_time")) {
       in_situ.ramp_time = s.number("ramp_time");
       if (*in_situ.ramp_time < 0.0) s.fail("ramp_time", "'ramp_time' must not be negative");
     }
-    if (s.has("max_time")) in_situ.max_time = positive(s, "max_time");
+    if (s.has("max_time")) in_situ.max_time = s.positive("max_time");
     if (in_situ.ramp_time && in_situ.max_time && *in_situ.max_time <= *in_situ.ramp_time)
       s.fail("max_time", "'max_time' must exceed 'ramp_time'");
     in_situ.mass_scaling = s.boolean("mass_scaling");
@@ -382,15 +370,15 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   }
 
   const Section run = document.section("run");
-  scenario.run.end_time = positive(run, "end_time");
-  scenario.run.time_step_safety = positive(run, "time_step_safety");
+  scenario.run.end_time = run.positive("end_time");
+  scenario.run.time_step_safety = run.positive("time_step_safety");
   if (scenario.run.time_step_safety > 1.0) run.fail("time_step_safety", "'time_step_safety' must not exceed 1");
-  scenario.run.output_interval = run.has("output_interval") ? positive(run, "output_interval") : scenario.run.end_time / 20.0;
-  scenario.run.energy_interval = run.has("energy_interval") ? positive(run, "energy_interval") : scenario.run.end_time / 1000.0;
+  scenario.run.output_interval = run.has("output_interval") ? run.positive("output_interval") : scenario.run.end_time / 20.0;
+  scenario.run.energy_interval = run.has("energy_interval") ? run.positive("energy_interval") : scenario.run.end_time / 1000.0;
   scenario.run.probe_interval =
-      run.has("probe_interval") ? positive(run, "probe_interval") : scenario.run.end_time / default_probe_rows;
+      run.has("probe_interval") ? run.positive("probe_interval") : scenario.run.end_time / default_probe_rows;
   scenario.run.stop_at_arrest = run.boolean("stop_at_arrest");
-  scenario.run.arrest_time = positive(run, "arrest_time");
+  scenario.run.arrest_time = run.positive("arrest_time");
   if (scenario.run.stop_at_arrest && particles)
     run.fail("stop_at_arrest", "'stop_at_arrest' is read by [solver] method = \"fdem\" only (it watches joints and gas)");
 
@@ -495,6 +483,34 @@ std::optional<explosive::ChapmanJouguetCharge> resolve_charge(const Scenario& sc
   return charge;
 }
 
+namespace {
+
+/// The charge column of a slot: from its bottom up (initiated at the bottom, or simultaneous) or
+/// from the column's top down, at the hole's detonation_velocity or else its explosive's.
+fdem::ChargeColumn charge_column(const Scenario& scenario, const HoleSpec& hole,
+                                 const std::optional<explosive::ChapmanJouguetCharge>& charge) {
+  fdem::ChargeColumn column;
+  column.length = hole.column_length;
+  column.origin_x = hole.geometry.x;
+  column.origin_y = hole.geometry.bottom;
+  if (hole.initiation == Initiation::top) {
+    column.origin_y = hole.geometry.bottom + hole.column_length;
+    column.direction_y = -1.0;
+  }
+  if (hole.initiation == Initiation::simultaneous) return column;
+  column.detonation_velocity = hole.detonation_velocity > 0.0 ? hole.detonation_velocity
+                               : charge                       ? charge->detonation_velocity
+                                                              : 0.0;
+  if (!(column.detonation_velocity > 0.0) && !hole.charge.empty())
+    throw InputError(fmt::format(
+        "{}: hole '{}': its charge '{}' is a [[pressure]] history without a detonation velocity; "
+        "give the hole a 'detonation_velocity' or initiation = \"simultaneous\"",
+        scenario.locations.at(fmt::format("hole[{}]", &hole - scenario.holes.data())), hole.geometry.name, hole.charge));
+  return column;
+}
+
+}  // namespace
+
 fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) {
   fdem::ModelSetup setup;
   setup.rock = scenario.rock;
@@ -528,6 +544,14 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
     } else if (!hole.charge.empty()) {
       load.history = scenario.pressures.at(hole.charge);
     }
+    const bool slot = hole.geometry.shape == mesh::Hole::Shape::slot;
+    if (slot) load.column = charge_column(scenario, hole, charge);
+    // A slot's products fill the whole hole, the empty part above a short column too: expanded
+    // isentropically from the column (well mixed), ρ and p_gm fall by (V_column/V_hole) and its γ-th power.
+    const double filled = slot ? hole.column_length / (hole.geometry.top - hole.geometry.bottom) : 1.0;
+    // The products start to flow once the detonation has run the whole column.
+    const double run_time =
+        slot && load.column->detonation_velocity > 0.0 ? load.column->length / load.column->detonation_velocity : 0.0;
     if (setup.gas) {
       // Products of a Chapman–Jouguet charge at p_gm (eq. 4) start to flow once the pulse, past its
       // peak, has fallen to p_gm; a hole loaded by a [[pressure]] history releases no gas.
@@ -537,11 +561,11 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
           throw InputError(fmt::format("{}: hole '{}': all charges must share one gamma for the gas model (found {} and {})",
                                        scenario.locations.at("gas"), hole.geometry.name, *gas_gamma, charge->gamma));
         gas_gamma = charge->gamma;
-        gas_charge.fill_pressure = charge->borehole_pressure();
-        gas_charge.start_time = hole.delay + explosive::time_to_fall_below(load.history, gas_charge.fill_pressure);
+        gas_charge.fill_pressure = charge->borehole_pressure() * std::pow(filled, charge->gamma);
+        gas_charge.start_time = hole.delay + explosive::time_to_fall_below(load.history, charge->borehole_pressure()) + run_time;
       }
       // The products' density in the hole: the charge's mass over the hole's area.
-      const double fill_density = charge ? charge->fill_density() : 0.0;
+      const double fill_density = charge ? charge->fill_density() * filled : 0.0;
       setup.gas->holes.push_back({load.boundary, gas_charge, fill_density});
     }
     setup.loads.push_back(std::move(load));

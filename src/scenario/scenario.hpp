@@ -37,6 +37,15 @@ struct MeshSpec {
 /// the paper's 1.12 m; issue 14) while the 20 degree angle floor keeps the time step.
 inline constexpr double default_fracture_jitter = 0.3;
 
+/// Names a polygon's sides may take (a bench section's: its top, face and floor, and the far-field
+/// sides around them).
+inline constexpr std::string_view polygon_side_names[] = {"left", "right", "top", "bottom", "face", "floor", "back"};
+/// Every outer side name [boundary] and [[load]] know: the rectangle's, the disc's and the polygon's.
+inline constexpr std::string_view boundary_side_names[] = {"left", "right", "top", "bottom", "outer", "face", "floor", "back"};
+
+/// Where a slot's charge column is initiated.
+enum class Initiation { bottom, top, simultaneous };
+
 /// A hole and what loads it.
 struct HoleSpec {
   mesh::Hole geometry;
@@ -46,7 +55,11 @@ struct HoleSpec {
   /// false: the collar is open and the products vent through it (porous flow), draining a column
   /// of column_length [m]
   bool stemmed = true;
-  double column_length = 0.0;
+  double column_length = 0.0;  ///< a slot: its charge column from the bottom [m]
+  /// A slot: the y of its collar [m] (geometry.top is the top of the cavity, below the stemming).
+  double collar = 0.0;
+  Initiation initiation = Initiation::bottom;  ///< a slot's
+  double detonation_velocity = 0.0;            ///< a slot's, along its column [m/s] (0 with simultaneous)
 };
 
 /// The [gas] table: detonation-gas pressurisation of the holes and their cracks.

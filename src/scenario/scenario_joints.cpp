@@ -74,18 +74,13 @@ std::vector<dfn::JointSetSpec> read_joint_sets(const ScenarioDocument& document)
   std::vector<dfn::JointSetSpec> sets;
   for (const Section& j : document.array("joint_set")) {
     dfn::JointSetSpec spec;
-    auto positive = [&j](const char* key) {
-      const double value = j.number(key);
-      if (!(value > 0.0)) j.fail(key, fmt::format("'{}' must be positive (got {})", key, value));
-      return value;
-    };
     auto not_negative = [&j](const char* key) {
       const double value = j.number(key);
       if (!(value >= 0.0)) j.fail(key, fmt::format("'{}' must not be negative (got {})", key, value));
       return value;
     };
     spec.orientation = j.number("orientation");
-    spec.mean_spacing = positive("mean_spacing");
+    spec.mean_spacing = j.positive("mean_spacing");
     const std::string distribution = j.string("spacing_distribution");
     for (std::size_t k = 0; k < std::size(dfn::spacing_distribution_names); ++k)
       if (distribution == dfn::spacing_distribution_names[k])
@@ -102,7 +97,7 @@ std::vector<dfn::JointSetSpec> read_joint_sets(const ScenarioDocument& document)
       j.fail(j.has("rock_bridge") ? "rock_bridge" : "persistence",
              "rock bridges need a mean 'trace_length' (without it the traces are fully persistent)");
     if (j.has("trace_length")) {
-      spec.trace_length = positive("trace_length");
+      spec.trace_length = j.positive("trace_length");
       if (j.has("rock_bridge")) {
         spec.rock_bridge = not_negative("rock_bridge");
       } else {
@@ -116,8 +111,8 @@ std::vector<dfn::JointSetSpec> read_joint_sets(const ScenarioDocument& document)
     if (!(spec.friction_angle >= 0.0 && spec.friction_angle < 0.5 * std::numbers::pi))
       j.fail("friction_angle", "'friction_angle' must lie in [0, 90) degrees");
     spec.cohesion = not_negative("cohesion");
-    if (j.has("normal_stiffness")) spec.normal_stiffness = positive("normal_stiffness");
-    if (j.has("shear_stiffness")) spec.shear_stiffness = positive("shear_stiffness");
+    if (j.has("normal_stiffness")) spec.normal_stiffness = j.positive("normal_stiffness");
+    if (j.has("shear_stiffness")) spec.shear_stiffness = j.positive("shear_stiffness");
     spec.strength_factor = j.number("strength_factor");
     if (!(spec.strength_factor >= 0.0 && spec.strength_factor <= 1.0))
       j.fail("strength_factor", fmt::format("'strength_factor' must lie in [0, 1] (got {})", spec.strength_factor));

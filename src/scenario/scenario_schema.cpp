@@ -39,15 +39,51 @@ ParameterSchema make_schema() {
        "[fracture]; see docs/bonded_particles.md)",
        {std::begin(solver_method_names), std::end(solver_method_names)});
 
-  text("domain.shape", "rectangle", "outer shape of the rock, centred on the origin", {"rectangle", "disc"});
+  text("domain.shape", "rectangle",
+       "outer shape of the rock: a rectangle or disc centred on the origin, or a polygon (a bench section in plan or "
+       "elevation: crest, face, floor)",
+       {"rectangle", "disc", "polygon"});
   number("domain.width", D::length, std::nullopt, "rectangle width (shape = \"rectangle\")");
   number("domain.height", D::length, std::nullopt, "rectangle height (shape = \"rectangle\")");
   number("domain.diameter", D::length, std::nullopt, "disc diameter (shape = \"disc\")");
+  s.declare({"domain.points",
+             K::point_array,
+             D::length,
+             std::nullopt,
+             "shape = \"polygon\": the vertices [[x, y], ...] in order, either way round (side i runs from point i to "
+             "point i + 1, the last side back to the first point); it must not cross itself",
+             {}});
+  s.declare({"domain.sides",
+             K::string_array,
+             D::dimensionless,
+             std::nullopt,
+             "shape = \"polygon\": the name of each side, one per point (side i from point i to i + 1); sides may share "
+             "a name; [boundary] and [[load]] refer to them",
+             {std::begin(polygon_side_names), std::end(polygon_side_names)}});
 
   text("hole[].name", std::nullopt, "hole name; also the name of its wall's boundary group");
-  number("hole[].x", D::length, "0", "centre x");
-  number("hole[].y", D::length, "0", "centre y");
-  number("hole[].diameter", D::length, std::nullopt, "borehole diameter d_b");
+  text("hole[].shape", "circle",
+       "circle: a borehole in a plan section (x, y, diameter); slot: a borehole in an elevation section, the vertical "
+       "strip x ± width/2 from bottom to top (the collar), its charge column from the bottom up",
+       {"circle", "slot"});
+  number("hole[].x", D::length, "0", "centre x (a slot: its axis)");
+  number("hole[].y", D::length, "0", "centre y (circle)");
+  number("hole[].diameter", D::length, std::nullopt, "borehole diameter d_b (circle)");
+  number("hole[].width", D::length, std::nullopt, "shape = \"slot\": its width, the borehole diameter d_b");
+  number("hole[].bottom", D::length, std::nullopt, "shape = \"slot\": y of the hole's bottom (toe)");
+  number("hole[].top", D::length, std::nullopt,
+         "shape = \"slot\": y of the collar; an unstemmed slot's collar must lie on a side of the domain, which it "
+         "cuts open");
+  number("hole[].stemming_length", D::length, "0",
+         "shape = \"slot\", stemmed: the stemming below the collar, modelled as the rock itself (seed 000's perfect "
+         "stemming): the hole is cut from the bottom to top - stemming_length");
+  text("hole[].initiation", "bottom",
+       "shape = \"slot\": where the charge column is initiated; the pulse travels along it at detonation_velocity "
+       "(bottom, top), or loads the whole column at once (simultaneous: infinite VOD, seed 000 Fig. 6)",
+       {"bottom", "top", "simultaneous"});
+  number("hole[].detonation_velocity", D::velocity, std::nullopt,
+         "shape = \"slot\": the speed of the detonation along the column (default: the charge's detonation_velocity; "
+         "required for a [[pressure]] charge unless initiation = \"simultaneous\")");
   text("hole[].charge", "",
        "an [explosive.NAME], a built-in explosive (anfo, emulsion, tnt, petn, anfo_angooran, "
        "seed001) or a [[pressure]] name; empty = unloaded hole");
@@ -61,8 +97,9 @@ ParameterSchema make_schema() {
              "draining its column_length; true: they leave only through the cracks (seed 000's perfect stemming)",
              {}});
   number("hole[].column_length", D::length, std::nullopt,
-         "stemmed = false, required: the length of the charge column the open collar drains (the plan section is a "
-         "slice of it; seed 000's bench: 9 m)");
+         "circle, stemmed = false, required: the length of the charge column the open collar drains (the plan section "
+         "is a slice of it; seed 000's bench: 9 m); slot: the charge column's length from the bottom (default: the whole "
+         "hole below the stemming), the hole above it empty");
   s.declare({"hole[].liner",
              K::boolean,
              D::dimensionless,
@@ -243,9 +280,9 @@ ParameterSchema make_schema() {
 
   declare_joint_set_keys(s);
 
-  for (const char* side : {"left", "right", "top", "bottom", "outer"})
-    text(std::string("boundary.") + side, "free",
-         std::string("condition on the ") + side + " side (non_reflecting = Lysmer–Kuhlemeyer dashpots)", boundary_choices());
+  for (const std::string_view side : boundary_side_names)
+    text(std::string("boundary.") + std::string(side), "free",
+         "condition on the " + std::string(side) + " side (non_reflecting = Lysmer–Kuhlemeyer dashpots)", boundary_choices());
 
   text("pressure[].name", std::nullopt, "name of the pressure history (used by hole.charge and load.pressure)");
   text("pressure[].shape", std::nullopt,
@@ -293,7 +330,8 @@ ParameterSchema make_schema() {
          "pulse = \"seed004\": time of the linear fall from P_max to 0 "
          "(default: rise_time)");
 
-  text("load[].boundary", std::nullopt, "side of the domain the pressure acts on", {"left", "right", "top", "bottom", "outer"});
+  text("load[].boundary", std::nullopt, "side of the domain the pressure acts on",
+       {std::begin(boundary_side_names), std::end(boundary_side_names)});
   text("load[].pressure", std::nullopt, "name of a [[pressure]]; positive pressure pushes into the rock");
   text("load[].direction", "normal",
        "normal: pressure; tangential: shear traction along the side, "
