@@ -17,6 +17,7 @@
 ///   distance s = (p - p0) . normal in front of the row (s > 0 towards the face, s < 0 behind it,
 ///   into the rock left standing), and at u = (p - p0) . direction along it.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,20 @@ struct BlastHole {
   double radius = 0.0;
 };
 
+/// A named plane free face: the line p . normal = offset, normal the outward unit normal.
+struct FacePlane {
+  std::string name;
+  double normal_x = 0.0, normal_y = 0.0, offset = 0.0;
+};
+
 /// The rock domain as the geometry reads it: the box [x_min, x_max] x [y_min, y_max] of a
-/// rectangle, or a disc (no plane free face).
+/// rectangle, or a disc (no plane free face), or a polygon with its free face named (a bench
+/// section's face), `box` then bounding it.
 struct BlastDomain {
   bool rectangle = true;
   double x_min = 0.0, y_min = 0.0, x_max = 0.0, y_max = 0.0;  ///< [m]
+  std::optional<FacePlane> face{};                            ///< a polygon's named free face
+  bool polygon = false;                                       ///< a polygon (without `face`: none named)
 
   static BlastDomain box(double x_min, double y_min, double x_max, double y_max) { return {true, x_min, y_min, x_max, y_max}; }
   static BlastDomain disc() { return {false, 0.0, 0.0, 0.0, 0.0}; }
@@ -58,7 +68,8 @@ Line least_squares_line(const std::vector<BlastHole>& holes, double fallback_x, 
 
 /// The blast's geometry, or why it has none.
 struct BlastGeometry {
-  std::int32_t free_side = -1;            ///< RectangleSide of the free face; -1 when there is none
+  std::int32_t free_side = -1;            ///< RectangleSide of the free face; -1 when there is none (or a polygon's)
+  std::string free_face;                  ///< its name
   std::string free_face_rule;             ///< how it was chosen, for summary.json
   Line row;                               ///< the hole row, p0 at the charged holes' centroid
   double normal_x = 0.0, normal_y = 0.0;  ///< unit normal of the row towards the free face

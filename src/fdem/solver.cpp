@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "fdem/axisymmetric_kernel.hpp"
 
 namespace brisance::fdem {
 namespace {
@@ -40,6 +41,7 @@ Solver::Solver(ModelSetup setup) : setup_(std::move(setup)) {
   build_rankine();
   build_joints();
   build_boundary_conditions();
+  build_axisymmetry();
   build_contact();
   build_gas();
 
@@ -270,8 +272,10 @@ void Solver::apply_external_loads() {
       // Force −p n L split equally: with n L = (dy, −dx) the pressure pushes into the rock;
       // a tangential traction acts along s L = (dx, dy).
       const double dx = nodes_.x[nb] - nodes_.x[na], dy = nodes_.y[nb] - nodes_.y[na];
-      const double fx = load.tangential ? 0.5 * pressure * dx : -0.5 * pressure * dy;
-      const double fy = load.tangential ? 0.5 * pressure * dy : 0.5 * pressure * dx;
+      // Axisymmetric: per radian, on the ring of the edge's midpoint radius.
+      const double half = triangle_radius_.empty() ? 0.5 * pressure : 0.25 * pressure * (nodes_.x[na] + nodes_.x[nb]);
+      const double fx = load.tangential ? half * dx : -half * dy;
+      const double fy = load.tangential ? half * dy : half * dx;
       load_fx_[a] += fx;
       load_fy_[a] += fy;
       load_fx_[b] += fx;
@@ -450,6 +454,9 @@ CauchyStress Solver::triangle_stress(std::int32_t triangle) const {
   const auto& n = triangles_[triangle];
   const auto& x = nodes_.x;
   const auto& y = nodes_.y;
+  if (!triangle_radius_.empty())
+    return axisymmetric_cauchy_stress({x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]]}, references_[triangle],
+                                      triangle_radius_[triangle], lambda_, mu_);
   if (!rankine_on_)
     return triangle_cauchy_stress(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[triangle], lambda_, mu_);
   const DeformationGradient f = deformation_gradient(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[triangle]);
@@ -478,6 +485,12 @@ double Solver::strain_energy() const {
       const auto& n = triangles_[t];
       const auto& x = nodes_.x;
       const auto& y = nodes_.y;
+      if (!triangle_radius_.empty()) {
+        total += axisymmetric_triangle_forces({x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]]}, {}, references_[t],
+                                              triangle_radius_[t], lambda_, mu_, 0.0)
+                     .energy;
+        continue;
+      }
       const DeformationGradient f = deformation_gradient(x[n[0]], y[n[0]], x[n[1]], y[n[1]], x[n[2]], y[n[2]], references_[t]);
       const PiolaStress s =
           rankine_on_ ? rankine_elastic_stress(static_cast<std::int32_t>(t), f) : st_venant_kirchhoff(f, lambda_, mu_);

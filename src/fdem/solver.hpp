@@ -196,6 +196,10 @@ public:
   static constexpr std::int64_t triangle_chunk_size = 256;
   /// Cauchy stresses of all triangles (for output), in parallel.
   void stresses(std::vector<double>& xx, std::vector<double>& yy, std::vector<double>& xy) const;
+  /// Hoop Cauchy stress σ_θθ of each triangle of an axisymmetric model [Pa] (zeros otherwise).
+  std::vector<double> hoop_stresses() const;
+  /// True for rock.plane = "axisymmetric": x is the radius, forces, masses and energies per radian.
+  bool axisymmetric() const { return !triangle_radius_.empty(); }
   /// Total strain energy at the current positions [J/m].
   double strain_energy() const;
 
@@ -225,6 +229,11 @@ private:
   /// Forces of this thread's block of triangle chunks into their slots; energies into triangle_sums_.
   template <bool damped, bool owned>
   void triangle_share();
+  /// The axisymmetric triangle pass (solver_axisymmetric.cpp), in triangle_share's slots and sums.
+  void axisymmetric_triangle_share();
+  /// Per-radian masses and dashpots and the radially held axis of an axisymmetric model; throws
+  /// InputError for nodes at negative radius, or fracture, contact or gas (not supported yet).
+  void build_axisymmetry();
   /// Cohesive forces of this thread's block of joint chunks into their slots; marks the joints
   /// that break (joints_.broken) and lists the flagged ones (joint_slow_lists_).
   void joint_share();
@@ -329,6 +338,7 @@ private:
   // Force slots, 3 per triangle then 4 per joint, both corner-major (corner k of triangle t at
   // kT + t, of joint j at 3T + kJ + j), and the node → slot gather table.
   std::vector<double> slot_fx_, slot_fy_;
+  std::vector<double> triangle_radius_;                      ///< axisymmetric: R̄, each triangle's reference centroid radius [m]
   bool uniform_joint_strength_ = false;                      ///< every joint has the same strength (no variation)
   std::vector<std::uint8_t> joint_slow_;                     ///< per joint: needs the full cohesive law this step (scratch)
   std::vector<double> joint_fast_stored_;                    ///< per fixed chunk: the fast pass's stored energy (scratch)

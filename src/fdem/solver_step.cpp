@@ -56,7 +56,9 @@ bool Solver::force_region(double dt, bool with_contact) {
   {
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
     const bool first = thread == 0;  // only the first thread keeps the phase times
-    if (rankine_on_)
+    if (!triangle_radius_.empty())
+      axisymmetric_triangle_share();
+    else if (rankine_on_)
       damped ? rankine_share<true>() : rankine_share<false>();
     else if (damped)
       owned_nodes_ ? triangle_share<true, true>() : triangle_share<true, false>();

@@ -89,7 +89,12 @@ void Solver::compute_stable_time_step() {
   for (std::size_t t = 0; t < references_.size(); ++t) {
     // The triangle's own third of its mass at each corner (times its relaxation mass scale).
     const double node_mass = setup_.rock.density * references_[t].area / 3.0 * (mass_scale_.empty() ? 1.0 : mass_scale_[t]);
-    const double element = largest_eigenvalue(triangle_stiffness(references_[t], lambda_, mu_)) / node_mass;
+    double element = largest_eigenvalue(triangle_stiffness(references_[t], lambda_, mu_)) / node_mass;
+    // Axisymmetric: the in-plane part per radian is R̄ times the plane one over masses R̄ times
+    // larger (the same ω²); the hoop strain adds a mode of ω² up to (3λ + 2μ)/(ρ R̄²) (the three
+    // normal strains at once against the bulk stiffness; Weyl: the bounds add).
+    if (!triangle_radius_.empty())
+      element += (3.0 * lambda_ + 2.0 * mu_) / (setup_.rock.density * triangle_radius_[t] * triangle_radius_[t]);
     const auto& n = triangles_[t];
     const double joints = std::max({joint_row[n[0]], joint_row[n[1]], joint_row[n[2]]});
     double critical = 2.0 / std::sqrt(element + joints);

@@ -7,7 +7,7 @@
 namespace brisance::material {
 
 /// 2D idealisation of the out-of-plane direction.
-enum class PlaneAssumption { strain, stress };
+enum class PlaneAssumption { strain, stress, axisymmetric };
 
 /// Isotropic elastic rock. In the solver it acts as a St Venant–Kirchhoff material
 /// (S = λ tr(E) I + 2 μ E on the Green–Lagrange strain E), which is linear elasticity for small
@@ -21,11 +21,11 @@ struct ElasticMaterial {
 
   /// Shear modulus μ = E / (2 (1 + ν)) [Pa].
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
-  /// First Lamé parameter of the 2D model [Pa]: λ = E ν / ((1 + ν)(1 − 2ν)) in plane strain,
-  /// λ* = E ν / (1 − ν²) in plane stress.
+  /// First Lamé parameter of the 2D model [Pa]: λ = E ν / ((1 + ν)(1 − 2ν)) in plane strain and
+  /// axisymmetry, λ* = E ν / (1 − ν²) in plane stress.
   double lame_lambda() const {
     const double nu = poisson_ratio;
-    return plane == PlaneAssumption::strain ? youngs_modulus * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
+    return plane != PlaneAssumption::stress ? youngs_modulus * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))
                                             : youngs_modulus * nu / (1.0 - nu * nu);
   }
   /// In-plane P-wave modulus λ + 2μ [Pa].

@@ -67,7 +67,7 @@ nlohmann::json blast_summary(const scenario::Scenario& scenario, const analysis:
 
   nlohmann::json blast;
   const bool defined = geometry.valid();
-  blast["free_face"] = defined ? nlohmann::json(dem::rectangle_side_names[geometry.free_side]) : nlohmann::json(nullptr);
+  blast["free_face"] = defined ? nlohmann::json(geometry.free_face) : nlohmann::json(nullptr);
   if (defined) {
     blast["free_face_rule"] = geometry.free_face_rule;
     blast["hole_row"] = {{"x", geometry.row.point_x},

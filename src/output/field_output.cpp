@@ -39,11 +39,13 @@ void write_state_vtu(const fdem::Solver& solver, const std::filesystem::path& fi
   solver.stresses(xx, yy, xy);
   const std::size_t triangle_count = xx.size();
   std::vector<double> maximum(triangle_count), minimum(triangle_count), zz(triangle_count);
-  // Out-of-plane stress of plane strain, σzz = ν(σxx + σyy) (small strain); zero in plane stress.
+  // Out-of-plane stress of plane strain, σzz = ν(σxx + σyy) (small strain); zero in plane stress;
+  // the hoop stress σθθ of an axisymmetric model.
   const bool plane_strain = solver.rock().plane == material::PlaneAssumption::strain;
+  const std::vector<double> hoop = solver.hoop_stresses();
   for (std::size_t t = 0; t < triangle_count; ++t) {
     std::tie(maximum[t], minimum[t]) = material::principal_stresses(xx[t], yy[t], xy[t]);
-    zz[t] = plane_strain ? solver.rock().poisson_ratio * (xx[t] + yy[t]) : 0.0;
+    zz[t] = solver.axisymmetric() ? hoop[t] : plane_strain ? solver.rock().poisson_ratio * (xx[t] + yy[t]) : 0.0;
   }
   std::vector<int> connectivity(3 * triangle_count);
   for (std::size_t t = 0; t < triangle_count; ++t)

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "scenario/scenario.hpp"
 
@@ -13,8 +15,14 @@ BlastSpec read_blast_spec(const ScenarioDocument& document, const Scenario& scen
   if (!document.has_section("blast")) return spec;
   const Section blast = document.section("blast");
   if (auto side = blast.optional_string("free_face")) {
-    if (scenario.domain.kind != mesh::DomainShape::Kind::rectangle)
-      blast.fail("free_face", "'free_face' names a side of a rectangle (the burden is measured square to it)");
+    const auto shape = scenario.domain.kind;
+    const auto& sides = scenario.domain.side_names;
+    if (shape == mesh::DomainShape::Kind::disc)
+      blast.fail("free_face", "a disc has no plane free face; 'free_face' needs a rectangle or a polygon");
+    const bool rectangle_side = *side == "left" || *side == "right" || *side == "top" || *side == "bottom";
+    if (shape == mesh::DomainShape::Kind::rectangle ? !rectangle_side
+                                                    : std::find(sides.begin(), sides.end(), *side) == sides.end())
+      blast.fail("free_face", fmt::format("the domain has no side '{}'", *side));
     for (const auto& [name, kind] : scenario.boundaries)
       if (name == *side && kind != core::BoundaryKind::free)
         blast.fail("free_face", fmt::format("the free face '{}' has [boundary] {} = \"{}\"; a free face must be "

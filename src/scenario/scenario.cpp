@@ -228,8 +228,15 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   if (!particles) {
     scenario.rock.youngs_modulus = rock.positive("youngs_modulus");
     scenario.rock.poisson_ratio = rock.number("poisson_ratio");
-    scenario.rock.plane =
-        rock.string("plane") == "strain" ? material::PlaneAssumption::strain : material::PlaneAssumption::stress;
+    const std::string plane = rock.string("plane");
+    scenario.rock.plane = plane == "strain"   ? material::PlaneAssumption::strain
+                          : plane == "stress" ? material::PlaneAssumption::stress
+                                              : material::PlaneAssumption::axisymmetric;
+    if (scenario.rock.plane == material::PlaneAssumption::axisymmetric)
+      for (const char* name : {"fracture", "gas", "in_situ"})
+        if (document.has_section(name) && (std::string_view(name) == "in_situ" || document.section(name).boolean("enabled")))
+          rock.fail("plane",
+                    fmt::format("plane = \"axisymmetric\" models a continuum for now; [{}] is not supported with it", name));
     if (const auto problem = material::elastic_material_problem(scenario.rock); !problem.empty())
       rock.fail("poisson_ratio", std::string(problem));
 

@@ -147,7 +147,10 @@ ParameterSchema make_schema() {
   number("rock.density", D::density, std::nullopt, "rock density ρ");
   number("rock.youngs_modulus", D::pressure, std::nullopt, "Young's modulus E");
   number("rock.poisson_ratio", D::dimensionless, std::nullopt, "Poisson's ratio ν");
-  text("rock.plane", "strain", "2D idealisation", {"strain", "stress"});
+  text("rock.plane", "strain",
+       "2D idealisation: plane strain, plane stress, or axisymmetric (x the radius, the axis at x = 0, the rock at "
+       "x >= 0; forces and energies per radian; a continuum for now: no [fracture] or [gas])",
+       {"strain", "stress", "axisymmetric"});
 
   number("rock.damping", D::dimensionless, "0",
          "element viscous damping ratio k_mu (seed 001 Table 1: 1.0): viscosity "
@@ -397,9 +400,9 @@ ParameterSchema make_schema() {
 
   // Blast metrics of either engine (analysis/blast_metrics.hpp, docs/bonded_particles.md).
   text("blast.free_face", std::nullopt,
-       "side of the rectangle that is the free face (its [boundary] must be free; "
-       "default: the free side nearest the charged holes)",
-       {"left", "right", "top", "bottom"});
+       "side that is the free face, the burden measured square to it (its [boundary] must be free; a rectangle's "
+       "default: the free side nearest the charged holes; a polygon's must be named, e.g. \"face\")",
+       {std::begin(polygon_side_names), std::end(polygon_side_names)});
   number("blast.powder_size", D::length, std::nullopt,
          "fragments of a smaller equivalent diameter sqrt(4 A/pi), A "
          "their rock area, are powder (default: 3 mean disk diameters, "

@@ -108,6 +108,45 @@ TEST(BenchSection, SimultaneousInitiationHasNoSpeed) {
   EXPECT_EQ(build_model(scenario, build_mesh(scenario)).loads.at(0).column->detonation_velocity, 0.0);
 }
 
+TEST(BenchSection, PorousFlowVentsInFrontOfTheFreeSidesAndThroughTheOpenCollar) {
+  const std::string gas = R"(
+[fracture]
+model = "rankine"
+tensile_strength = "14.7 MPa"
+fracture_energy_mode_i = "150 J/m2"
+joint_normal_penalty = "470 GPa"
+joint_shear_penalty = "470 GPa"
+contact_penalty = "47 GPa"
+sliding_friction_angle = 35
+[gas]
+model = "porous_flow"
+eddy_viscosity = "1 mPa s"
+cell_size = "250 mm"
+)";
+  const Scenario scenario = parse_scenario(bench("stemmed = false\ncolumn_length = \"2 m\"", gas), "bench.toml");
+  const fdem::ModelSetup setup = build_model(scenario, build_mesh(scenario));
+  const gas::PorousFlowParameters& flow = *setup.gas->porous_flow;
+  const auto vent_at = [&flow](double x, double y) {
+    const auto i = static_cast<std::int32_t>(std::floor((x - flow.grid.x0) / flow.grid.dx));
+    const auto j = static_cast<std::int32_t>(std::floor((y - flow.grid.y0) / flow.grid.dy));
+    return flow.vent.at(static_cast<std::size_t>(flow.grid.index(i, j))) != 0;
+  };
+  EXPECT_TRUE(vent_at(3.5, 2.0)) << "the air in front of the face";
+  EXPECT_TRUE(vent_at(4.0, 0.1)) << "the air above the floor";
+  EXPECT_TRUE(vent_at(-2.0, 4.1)) << "the air above the bench top";
+  EXPECT_FALSE(vent_at(0.5, 1.0)) << "rock";
+  EXPECT_FALSE(vent_at(-4.1, 1.0)) << "beyond the non-reflecting back";
+  EXPECT_FALSE(vent_at(1.0, -2.1)) << "beyond the non-reflecting bottom";
+  // The open slot is the whole column in section: its collar opens by the slot's width.
+  ASSERT_EQ(flow.collar_opening.size(), 1u);
+  EXPECT_DOUBLE_EQ(flow.collar_opening[0], 0.1);
+  // The 2 m column's products fill the 4 m hole: half the density, p_gm (1/2)^γ.
+  const explosive::ChapmanJouguetCharge charge = *resolve_charge(scenario, scenario.holes[0]);
+  const fdem::GasHole& hole = setup.gas->holes.at(0);
+  EXPECT_NEAR(hole.fill_density, 0.5 * charge.fill_density(), 1e-12 * charge.fill_density());
+  EXPECT_NEAR(hole.charge.fill_pressure, charge.borehole_pressure() * std::pow(0.5, charge.gamma), 1e-6);
+}
+
 TEST(BenchSection, RefusalsNameTheirKey) {
   EXPECT_NE(error_of(bench("diameter = \"100 mm\"")).find("hole[0].diameter"), std::string::npos);
   EXPECT_NE(error_of(bench("stemmed = false\nstemming_length = \"1 m\"")).find("stemming_length"), std::string::npos);
