@@ -18,6 +18,15 @@
 namespace brisance::app {
 namespace {
 
+/// A CSV field as RFC 4180 writes it: quoted, with its quotes doubled, when it holds a comma, a
+/// quote or a line break (a label such as "Fig. 6: 11.5 m column, 3 m stemming").
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 constexpr double missing = std::numeric_limits<double>::quiet_NaN();
 
 /// The number at a dotted summary.json path ("holes.hole.equivalent_radius"), NaN if absent.
@@ -136,17 +145,17 @@ void write_study_report(const Study& study, const std::vector<StudyRun>& runs, c
   std::ostringstream md;
   csv << "run";
   md << "|";
-  for (const StudyAxis& axis : study.axes) csv << "," << axis.name, md << " " << axis.name << " |";
+  for (const StudyAxis& axis : study.axes) csv << "," << csv_field(axis.name), md << " " << axis.name << " |";
   for (const std::string& m : study.metrics) csv << "," << m, md << " " << m << " |";
   csv << ",exit_code\n";
   md << " exit |\n|";
   for (std::size_t c = 0; c < study.axes.size() + study.metrics.size() + 1; ++c) md << "---|";
   md << "\n";
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    csv << runs[r].name;
+    csv << csv_field(runs[r].name);
     md << "|";
     for (std::size_t a = 0; a < study.axes.size(); ++a) {
-      csv << "," << study.axes[a].labels[runs[r].index[a]];
+      csv << "," << csv_field(study.axes[a].labels[runs[r].index[a]]);
       md << " " << study.axes[a].labels[runs[r].index[a]] << " |";
     }
     for (std::size_t m = 0; m < study.metrics.size(); ++m)

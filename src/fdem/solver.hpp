@@ -374,6 +374,7 @@ private:
   std::vector<std::int32_t> gas_hole_load_;                               ///< per gas hole: its load
   std::vector<std::vector<std::array<std::int32_t, 2>>> gas_hole_edges_;  ///< per gas hole: wall edges
   std::vector<std::array<double, 2>> gas_hole_centre_;                    ///< per gas hole: reference wall centre
+  std::vector<std::array<std::int32_t, 2>> gas_hole_open_ends_;           ///< per gas hole: an open wall's end nodes, or −1
   std::vector<double> gas_hole_volume_;                                   ///< per gas hole: area at the last update
   std::vector<double> load_gas_pressure_;                                 ///< per load: gas pressure on it [Pa]
   std::vector<double> joint_volume_;                                      ///< opened area of each broken joint [m²]

@@ -11,6 +11,27 @@
 
 namespace brisance::fdem {
 
+namespace {
+
+/// The nodes at the two open ends of a hole wall that does not close (a notch of the outer
+/// boundary): the first node of the edge whose start vertex ends no edge, and the last node of the
+/// edge whose end vertex starts none; {−1, −1} for a closed wall.
+template <class VertexOf>
+std::array<std::int32_t, 2> open_ends(const std::vector<std::array<std::int32_t, 2>>& edges, const VertexOf& vertex_of) {
+  std::vector<std::int32_t> starts, ends;
+  for (const auto& [a, b] : edges) starts.push_back(vertex_of(a)), ends.push_back(vertex_of(b));
+  std::sort(starts.begin(), starts.end());
+  std::sort(ends.begin(), ends.end());
+  std::array<std::int32_t, 2> open{-1, -1};
+  for (const auto& [a, b] : edges) {
+    if (!std::binary_search(ends.begin(), ends.end(), vertex_of(a))) open[0] = a;
+    if (!std::binary_search(starts.begin(), starts.end(), vertex_of(b))) open[1] = b;
+  }
+  return open[0] >= 0 && open[1] >= 0 ? open : std::array<std::int32_t, 2>{-1, -1};
+}
+
+}  // namespace
+
 void Solver::build_gas() {
   if (!setup_.gas) return;
   if (!setup_.fracture || !setup_.contact)
@@ -48,6 +69,7 @@ void Solver::build_gas() {
     for (const auto& [a, b] : edges) centre_x += mesh.x[a] + mesh.x[b], centre_y += mesh.y[a] + mesh.y[b];
     const double count = 2.0 * static_cast<double>(std::max<std::size_t>(edges.size(), 1));
     gas_hole_centre_.push_back({centre_x / count, centre_y / count});
+    gas_hole_open_ends_.push_back(open_ends(edges, vertex_of));
     gas_hole_edges_.push_back(std::move(edges));
     initial_volume.push_back(hole_area(gas_hole_edges_.size() - 1));
     charges.push_back(hole.charge);
@@ -73,7 +95,13 @@ double Solver::hole_area(std::size_t hole) const {
   // edges no longer close a polygon (each triangle owns its nodes), and a sum of cross products
   // about any other origin o would be off by o × (the crack openings), which is metres² for a
   // hole metres from the origin; about the centre it is off by the openings' own small wedges.
-  const auto [centre_x, centre_y] = gas_hole_centre_[hole];
+  auto [centre_x, centre_y] = gas_hole_centre_[hole];
+  // An open hole (a slot's notch at its collar): about the middle of the chord across its mouth,
+  // which then adds nothing, so the area is the notch's, closed by that chord.
+  if (const auto [first, last] = gas_hole_open_ends_[hole]; first >= 0) {
+    centre_x = 0.5 * (nodes_.x[first] + nodes_.x[last]);
+    centre_y = 0.5 * (nodes_.y[first] + nodes_.y[last]);
+  }
   double twice_area = 0.0;
   for (const auto& [a, b] : gas_hole_edges_[hole])
     twice_area -= (nodes_.x[a] - centre_x) * (nodes_.y[b] - centre_y) - (nodes_.x[b] - centre_x) * (nodes_.y[a] - centre_y);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "fdem/solver.hpp"
 #include "scenario/scenario.hpp"
 
 namespace brisance::scenario {
@@ -145,6 +146,10 @@ cell_size = "250 mm"
   const fdem::GasHole& hole = setup.gas->holes.at(0);
   EXPECT_NEAR(hole.fill_density, 0.5 * charge.fill_density(), 1e-12 * charge.fill_density());
   EXPECT_NEAR(hole.charge.fill_pressure, charge.borehole_pressure() * std::pow(0.5, charge.gamma), 1e-6);
+  // The chamber is the whole notch, closed by the chord across its collar: 0.1 m × 4 m.
+  const fdem::Solver solver(setup);
+  ASSERT_EQ(solver.gas_hole_volume().size(), 1u);
+  EXPECT_NEAR(solver.gas_hole_volume()[0], 0.1 * 4.0, 1e-12);
 }
 
 TEST(BenchSection, RefusalsNameTheirKey) {
