@@ -32,6 +32,7 @@
 #include "output/fdem_blast_output.hpp"
 #include "output/field_output.hpp"
 #include "output/fracture_output.hpp"
+#include "output/muckpile_output.hpp"
 #include "output/output_folder.hpp"
 #include "output/passing_output.hpp"
 #include "output/progress.hpp"
@@ -427,6 +428,7 @@ void run_fdem(const scenario::Scenario& scenario, const RunOptions& options, cor
         if (run.stop_reason() && std::string_view(run.stop_reason()) == "end_time")
           for (const std::string& warning : gas_front_warnings(scenario, json)) summary.warn(warning);
       }
+      if (output::writes_muckpile(scenario)) json["muckpile"] = output::write_muckpile(scenario, solver, out);
       output::write_cracks_vtu(solver, out / "cracks.vtu");
       output::write_cracks_png(solver, fmt::format("{} - t = {:.3f} ms", scenario.name, solver.time() * 1e3), out / "cracks.png");
     }

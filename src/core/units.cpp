@@ -25,7 +25,7 @@ struct UnitSymbol {
 constexpr double degree = std::numbers::pi / 180.0;
 
 // "\xC2\xB5" is MICRO SIGN (U+00B5), "\xCE\xBC" GREEK SMALL LETTER MU (U+03BC), "\xC2\xB0" DEGREE SIGN.
-constexpr std::array<UnitSymbol, 41> unit_symbols{{
+constexpr std::array<UnitSymbol, 43> unit_symbols{{
     {"m", Dimension::length, 1.0, true},
     {"mm", Dimension::length, 1e-3, true},
     {"cm", Dimension::length, 1e-2, true},
@@ -67,6 +67,8 @@ constexpr std::array<UnitSymbol, 41> unit_symbols{{
     {"GPa/m", Dimension::stress_gradient, 1e9, true},  // joint stiffnesses
     {"Pa s", Dimension::viscosity, 1.0, true},
     {"mPa s", Dimension::viscosity, 1e-3, false},
+    {"m/s2", Dimension::acceleration, 1.0, true},
+    {"m/s^2", Dimension::acceleration, 1.0, false},
 }};
 
 /// Removes leading and trailing blanks.
@@ -132,6 +134,7 @@ std::string_view si_unit(Dimension dimension) {
     case Dimension::frequency: return "1/s";
     case Dimension::stress_gradient: return "Pa/m";
     case Dimension::viscosity: return "Pa s";
+    case Dimension::acceleration: return "m/s^2";
   }
   return "?";
 }
@@ -149,6 +152,7 @@ std::string_view dimension_name(Dimension dimension) {
     case Dimension::frequency: return "frequency";
     case Dimension::stress_gradient: return "stress gradient";
     case Dimension::viscosity: return "viscosity";
+    case Dimension::acceleration: return "acceleration";
   }
   return "?";
 }
@@ -166,6 +170,7 @@ std::string_view quantity_example(Dimension dimension) {
     case Dimension::frequency: return "10 kHz";
     case Dimension::stress_gradient: return "27 kPa/m";
     case Dimension::viscosity: return "0.1 Pa s";
+    case Dimension::acceleration: return "9.81 m/s2";
   }
   return "?";
 }

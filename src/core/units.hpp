@@ -20,6 +20,7 @@ enum class Dimension {
   frequency,        ///< [1/s]    Hz, kHz, 1/s
   stress_gradient,  ///< [Pa/m]   Pa/m, kPa/m, MPa/m, GPa/m (a stress growing with depth; a joint stiffness)
   viscosity,        ///< [Pa s]   Pa s, mPa s
+  acceleration,     ///< [m/s^2]  m/s2, m/s^2
 };
 
 /// SI unit symbol of a dimension, as printed by `--list-parameters` ("Pa", "m", "rad", "-").

@@ -82,6 +82,9 @@ struct ModelSetup {
   /// depends on the mesh: ζ(ω) = η ω / (2 (λ + 2μ)) for a P wave of angular frequency ω.
   double damping_length = 0.0;
   std::vector<KinematicBody> kinematic_bodies;
+  /// The rock's weight: an acceleration g [m/s²] along −y on every node (a static nodal force m g,
+  /// its work −ΔE_pot in the external work); 0: none.
+  double gravity = 0.0;
   /// Penalty contact with Coulomb friction between separate bodies and across broken joints.
   std::optional<contact::ContactParameters> contact;
   /// Detonation gas in the holes and their cracks; the wall of a gas hole carries the larger of

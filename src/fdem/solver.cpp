@@ -45,6 +45,8 @@ Solver::Solver(ModelSetup setup) : setup_(std::move(setup)) {
   build_contact();
   build_gas();
 
+  build_gravity();
+
   compute_stable_time_step();
   time_step_ = stable_.critical * 0.5;
   // A velocity of ten P-wave speeds means strains of order ten: the run has blown up.

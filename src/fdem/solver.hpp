@@ -234,6 +234,8 @@ private:
   /// Per-radian masses and dashpots and the radially held axis of an axisymmetric model; throws
   /// InputError for nodes at negative radius, or fracture, contact or gas (not supported yet).
   void build_axisymmetry();
+  /// The weight of every node as static nodal forces, with setup().gravity (solver_relaxation.cpp).
+  void build_gravity();
   /// Cohesive forces of this thread's block of joint chunks into their slots; marks the joints
   /// that break (joints_.broken) and lists the flagged ones (joint_slow_lists_).
   void joint_share();

@@ -22,6 +22,16 @@ void Solver::set_static_forces(std::vector<StaticNodalForce> forces) {
   static_saved_vy_.assign(static_forces_.size(), 0.0);
 }
 
+void Solver::build_gravity() {
+  if (setup_.gravity == 0.0) return;
+  // The weight m g of every node (per radian when axisymmetric), as static nodal forces.
+  std::vector<StaticNodalForce> weight;
+  weight.reserve(nodes_.size());
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    weight.push_back({static_cast<std::int32_t>(i), 0.0, -nodes_.mass[i] * setup_.gravity});
+  set_static_forces(std::move(weight));
+}
+
 void Solver::begin_relaxation(double mass_damping_rate, bool scale_masses) {
   relaxing_ = true;
   mass_damping_rate_ = mass_damping_rate;

@@ -407,6 +407,13 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
                       "a roller on the outer circle of a disc is not supported by bonded_particles (use "
                       "fixed, free or non_reflecting)");
   }
+  if (document.has_section("gravity")) {
+    const Section gravity = document.section("gravity");
+    scenario.gravity = gravity.positive("g");
+    if (particles) gravity.fail("g", "[gravity] is modelled by [solver] method = \"fdem\" only");
+    if (scenario.in_situ)
+      gravity.fail("g", "[gravity] with [in_situ] is not supported yet: the in-situ vertical_gradient carries the rock's weight");
+  }
   scenario.blast = read_blast_spec(document, scenario);
   scenario.toml_text = document.to_toml();
   return scenario;
@@ -523,6 +530,7 @@ fdem::ModelSetup build_model(const Scenario& scenario, mesh::TriangleMesh mesh) 
   setup.rock = scenario.rock;
   setup.damping_ratio = scenario.damping_ratio;
   setup.damping_length = scenario.damping_length;
+  setup.gravity = scenario.gravity;
   setup.fracture = scenario.fracture;
   setup.contact = scenario.contact;
   auto check_group = [&mesh, &scenario](const std::string& group_name) {

@@ -159,6 +159,7 @@ struct Scenario {
   std::vector<LoadSpec> loads;
   std::optional<GasSpec> gas;         ///< detonation gas after the pulse
   std::optional<InSituSpec> in_situ;  ///< in-situ stress (static solve, dynamic relaxation) before the blast
+  double gravity = 0.0;               ///< [gravity] g [m/s²] along −y; 0: none
   RunSpec run;
   std::vector<analysis::Probe> probes;
   std::string toml_text;  ///< the document with overrides, as run

@@ -399,6 +399,10 @@ ParameterSchema make_schema() {
          "velocities in summary.json see every step)");
 
   // Blast metrics of either engine (analysis/blast_metrics.hpp, docs/bonded_particles.md).
+  number("gravity.g", D::acceleration, "9.81 m/s2",
+         "[gravity]: the rock's weight, an acceleration g along -y on every node from the start of the blast (heave, "
+         "throw and the muckpile: fragments fall back and stack on the floor); fdem only, not with [in_situ] (whose "
+         "vertical_gradient stands for the overburden's weight)");
   text("blast.free_face", std::nullopt,
        "side that is the free face, the burden measured square to it (its [boundary] must be free; a rectangle's "
        "default: the free side nearest the charged holes; a polygon's must be named, e.g. \"face\")",
