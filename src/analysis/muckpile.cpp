@@ -40,11 +40,11 @@ SurfaceProfile rock_surface(const std::vector<double>& x, const std::vector<doub
   return profile;
 }
 
-double farthest_beyond(const std::vector<double>& x, const std::vector<double>& y, double normal_x, double normal_y,
-                       double offset) {
-  double farthest = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < x.size(); ++i) farthest = std::max(farthest, x[i] * normal_x + y[i] * normal_y - offset);
-  return farthest;
+double largest_throw(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& x0,
+                     const std::vector<double>& y0, double normal_x, double normal_y) {
+  double largest = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < x.size(); ++i) largest = std::max(largest, (x[i] - x0[i]) * normal_x + (y[i] - y0[i]) * normal_y);
+  return largest;
 }
 
 }  // namespace brisance::analysis

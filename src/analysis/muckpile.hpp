@@ -20,9 +20,9 @@ SurfaceProfile rock_surface(const std::vector<double>& x, const std::vector<doub
                             const std::vector<std::array<std::int32_t, 3>>& triangles, double x_min, double x_max,
                             std::size_t columns);
 
-/// The largest distance of a point beyond the line n · p = offset along its unit normal n [m]
-/// (negative when every point lies behind it): how far the rock was thrown past the face.
-double farthest_beyond(const std::vector<double>& x, const std::vector<double>& y, double normal_x, double normal_y,
-                       double offset);
+/// The largest displacement of a point along the unit direction n, max_i (p_i − p0_i) · n [m]:
+/// how far the rock was thrown towards the face (n its outward normal).
+double largest_throw(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& x0,
+                     const std::vector<double>& y0, double normal_x, double normal_y);
 
 }  // namespace brisance::analysis

@@ -30,12 +30,8 @@ nlohmann::json write_muckpile(const scenario::Scenario& scenario, const fdem::So
   const analysis::SurfaceProfile after = analysis::rock_surface(nodes.x, nodes.y, solver.triangles(), x_min, x_max, columns);
 
   std::string csv = "x,surface_initial,surface_final\n";
-  double highest_rise = 0.0;
-  for (std::size_t k = 0; k < columns; ++k) {
+  for (std::size_t k = 0; k < columns; ++k)
     csv += fmt::format("{:.6g},{:.6g},{:.6g}\n", before.x[k], before.top[k], after.top[k]);
-    if (std::isfinite(before.top[k]) && std::isfinite(after.top[k]))
-      highest_rise = std::max(highest_rise, after.top[k] - before.top[k]);
-  }
   write_text(folder / "muckpile.csv", csv);
   report::LinePlot plot;
   plot.title = fmt::format("{} - rock surface at t = 0 and {:.1f} ms", scenario.name, solver.time() * 1e3);
@@ -44,14 +40,16 @@ nlohmann::json write_muckpile(const scenario::Scenario& scenario, const fdem::So
   plot.series = {{"before", before.x, before.top}, {fmt::format("at {:.1f} ms", solver.time() * 1e3), after.x, after.top}};
   report::write_line_plot(folder / "muckpile.png", plot);
 
+  double largest = 0.0;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    largest = std::max(largest, std::hypot(nodes.x[i] - nodes.x0[i], nodes.y[i] - nodes.y0[i]));
   nlohmann::json json = {{"columns", columns},
                          {"spacing", (x_max - x_min) / static_cast<double>(columns - 1)},
-                         {"highest_rise", highest_rise},
+                         {"largest_displacement", largest},
                          {"throw", nullptr}};
   const analysis::BlastDomain domain = fdem_blast_domain(scenario, solver);
   if (domain.face)
-    json["throw"] =
-        analysis::farthest_beyond(nodes.x, nodes.y, domain.face->normal_x, domain.face->normal_y, domain.face->offset);
+    json["throw"] = analysis::largest_throw(nodes.x, nodes.y, nodes.x0, nodes.y0, domain.face->normal_x, domain.face->normal_y);
   return json;
 }
 

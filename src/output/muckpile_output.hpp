@@ -15,8 +15,9 @@ bool writes_muckpile(const scenario::Scenario& scenario);
 
 /// Writes muckpile.csv (x, the surface at the start and at the end, NaN where no rock) and
 /// muckpile.png into `folder`, the surface sampled every mesh.size_max over the rock's extent, and
-/// returns {"columns", "spacing", "highest_rise", "throw"}: the largest rise of the surface [m] and,
-/// with a named [blast] free_face of a polygon, how far the rock reached beyond it [m] (null otherwise).
+/// returns {"columns", "spacing", "largest_displacement", "throw"}: the largest displacement of any
+/// node [m] and, with a named [blast] free_face of a polygon, the largest towards it (along its
+/// outward normal) [m] (null otherwise).
 nlohmann::json write_muckpile(const scenario::Scenario& scenario, const fdem::Solver& solver,
                               const std::filesystem::path& folder);
 

@@ -26,10 +26,10 @@ TEST(RockSurface, StructuredBlockAndAHeap) {
   for (std::size_t k = 0; k < heap.x.size(); ++k) EXPECT_NEAR(heap.top[k], 1.0 - std::abs(heap.x[k]), 1e-12);
 }
 
-TEST(RockSurface, ThrowBeyondAFace) {
-  // The face x = 6 (normal +x): a point at x = 9.5 is thrown 3.5 m past it.
-  EXPECT_DOUBLE_EQ(farthest_beyond({0.0, 5.0, 9.5}, {0.0, 2.0, 0.3}, 1.0, 0.0, 6.0), 3.5);
-  EXPECT_DOUBLE_EQ(farthest_beyond({0.0, 5.0}, {0.0, 2.0}, 1.0, 0.0, 6.0), -1.0);
+TEST(RockSurface, ThrowTowardsAFace) {
+  // A face with outward normal +x: the point moved from x = 5 to 8.5 was thrown 3.5 m towards it.
+  EXPECT_DOUBLE_EQ(largest_throw({0.0, 8.5, 4.0}, {0.0, 2.0, 1.0}, {0.0, 5.0, 4.5}, {0.0, 1.0, 1.0}, 1.0, 0.0), 3.5);
+  EXPECT_DOUBLE_EQ(largest_throw({1.0}, {0.0}, {1.5}, {0.0}, 1.0, 0.0), -0.5) << "all moved back";
 }
 
 }  // namespace
