@@ -61,6 +61,19 @@ void Plate20k(benchmark::State& state) {
 }
 BENCHMARK(Plate20k)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
+/// The plate as an axisymmetric ring r ∈ [0.5, 1.5] m (rock.plane = "axisymmetric"): the hoop
+/// stretch pass (fdem/axisymmetric_kernel.hpp) instead of the vectorised plane one.
+void Plate20kAxisymmetric(benchmark::State& state) {
+  static fdem::Solver solver([] {
+    fdem::ModelSetup setup = plate_setup();
+    for (double& x : setup.mesh.x) x += 1.0;
+    setup.rock.plane = material::PlaneAssumption::axisymmetric;
+    return setup;
+  }());
+  run_steps(state, solver);
+}
+BENCHMARK(Plate20kAxisymmetric)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 /// The plate with seed 001's joints (Table 1) and damping k_μ = 1, before anything breaks.
 fdem::ModelSetup jointed_plate_setup() {
   fdem::ModelSetup setup = plate_setup();

@@ -84,6 +84,8 @@ HoleSpec read_hole(const ScenarioDocument& document, const Section& h, Scenario&
   hole.liner = h.boolean("liner");
   hole.stemmed = h.boolean("stemmed");
   if (h.string("shape") == "slot") {
+    if (scenario.method == SolverMethod::bonded_particles)
+      h.fail("shape", "slot holes are meshed for [solver] method = \"fdem\"; bonded particles take circles");
     read_slot(document, h, hole, scenario.ignored);
     scenario.locations[h.path()] = h.where("shape");
     return hole;

@@ -163,6 +163,26 @@ TEST(BenchSection, RefusalsNameTheirKey) {
   EXPECT_NE(error_of(unknown).find("did you mean"), std::string::npos) << error_of(unknown);
   // A [boundary] side the polygon does not have.
   EXPECT_NE(error_of(bench("stemming_length = \"1 m\"", "[boundary]\nback = \"fixed\"\n")).size(), 0u);
+  // Bonded particles take circles only.
+  EXPECT_NE(error_of(R"(
+[solver]
+method = "bonded_particles"
+[domain]
+width = 2
+height = 2
+[[hole]]
+name = "h"
+shape = "slot"
+width = 0.1
+bottom = -0.5
+top = 0.5
+[rock]
+density = 2600
+[run]
+end_time = "1 ms"
+)")
+                .find("hole[0].shape"),
+            std::string::npos);
   // A circle's keys on a circle only.
   EXPECT_NE(error_of(R"(
 [domain]
