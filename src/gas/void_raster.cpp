@@ -7,10 +7,12 @@
 namespace brisance::gas {
 namespace {
 
-/// Cells [first, last] covering [low, high] along one axis of the grid, clamped to it.
+/// Cells [first, last] covering [low, high] along one axis of the grid, clamped to it, with one
+/// cell more on each side: a point on a grid line may round into the cell below it, where the
+/// exact half-open test then finds it outside (a crack along a grid line was lost whole).
 std::pair<std::int32_t, std::int32_t> cell_range(double low, double high, double origin, double size, std::int32_t count) {
-  const auto first = static_cast<std::int32_t>(std::floor((low - origin) / size));
-  const auto last = static_cast<std::int32_t>(std::floor((high - origin) / size));
+  const auto first = static_cast<std::int32_t>(std::floor((low - origin) / size)) - 1;
+  const auto last = static_cast<std::int32_t>(std::floor((high - origin) / size)) + 1;
   return {std::max(first, 0), std::min(last, count - 1)};
 }
 

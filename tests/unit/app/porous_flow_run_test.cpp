@@ -143,8 +143,10 @@ TEST(PorousFlowRun, GasDrivesANotchThatThePulseAloneLeaves) {
   double reach_porous = 0.0, reach_front = 0.0, reach_lined = 0.0;
   // The gas must enter a notch that the hole's pressure opens by tens of micrometres: with the
   // cubic law its diffusivity γ p h²/(12 μ_t) is 0.02 m²/s at μ_t = 0.1 Pa s (0.4 s to fill
-  // 0.1 m: it never does within the run) and 20 m²/s at 10⁻⁴ Pa s (0.4 ms).
-  const std::string fast = "model = \"porous_flow\"\neddy_viscosity = \"1e-4 Pa s\"\n";
+  // 0.1 m: it never does within the run) and 20 m²/s at 10⁻⁴ Pa s (0.4 ms). The notch lies on a
+  // grid line (y = 0); with its void counted there, the gas's spring γ p L/h on the few-micrometre
+  // opening breaks the explicit step unless the residual aperture (20 um) bounds it.
+  const std::string fast = "model = \"porous_flow\"\neddy_viscosity = \"1e-4 Pa s\"\nresidual_aperture = \"20 um\"\n";
   const std::size_t porous_breaks = notch_breaks(fast, false, reach_porous);
   const std::size_t front_breaks = notch_breaks("front_speed = \"200 m/s\"\n", false, reach_front);
   const std::size_t lined = notch_breaks(fast, true, reach_lined);

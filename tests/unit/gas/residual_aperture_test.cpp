@@ -2,7 +2,7 @@
 /// The porous flow's residual aperture (PorousFlowParameters::residual_aperture): a broken joint
 /// pressed shut holds h_r times its length of void, which the hole's gas fills; without it the
 /// closed crack takes no gas. A square hole with a closed crack of four joints running from its
-/// wall along y = crack_y.
+/// wall.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,12 +16,11 @@ namespace {
 constexpr double half = 0.05;         // the hole: the square |x|, |y| < half [m]
 constexpr double crack_length = 0.4;  // from the wall at x = half [m]
 constexpr int joints = 4;
-constexpr double crack_y = 0.013;  // off the grid's lines, which a crack along them would straddle
 
 struct ClosedCrack {
   std::vector<double> x, y;
   PorousRockTopology topology;
-  ClosedCrack() {
+  explicit ClosedCrack(double crack_y) {
     // Nodes 0-3: the hole's corners, its wall clockwise (the rock on the left of each edge).
     x = {-half, -half, half, half};
     y = {-half, half, half, -half};
@@ -36,9 +35,10 @@ struct ClosedCrack {
   }
 };
 
-/// The gas's volume [m²] once it has spread for 50 ms from the hole, with residual aperture h_r.
-double filled_volume(double residual) {
-  const ClosedCrack crack;
+/// The gas's volume [m²] once it has spread for 50 ms from the hole, with residual aperture h_r,
+/// the crack along y = crack_y.
+double filled_volume(double residual, double crack_y) {
+  const ClosedCrack crack(crack_y);
   PorousFlowParameters parameters;
   parameters.grid = {-0.5, -0.5, 0.1, 0.1, 10, 10};
   parameters.products = {1e5, 3.0};  // p = c ρ^γ: 1e8 Pa at ρ = 10 kg/m³
@@ -58,11 +58,15 @@ double filled_volume(double residual) {
 
 TEST(ResidualAperture, AClosedCrackHoldsItsResidualVoid) {
   const double hole_area = 4.0 * half * half;
-  EXPECT_NEAR(filled_volume(0.0), hole_area, 1e-12 * hole_area) << "a crack pressed shut takes no gas";
+  EXPECT_NEAR(filled_volume(0.0, 0.013), hole_area, 1e-12 * hole_area) << "a crack pressed shut takes no gas";
   const double residual = 20e-6;
-  const double filled = filled_volume(residual);
-  std::printf("gas volume %.6e m2: hole %.6e + residual void h_r L %.6e\n", filled, hole_area, residual * crack_length);
-  EXPECT_NEAR(filled, hole_area + residual * crack_length, 1e-9 * hole_area);
+  // Off the grid's lines, and on one (y = 0, where the cells' rounding once lost the whole crack).
+  for (const double crack_y : {0.013, 0.0}) {
+    const double filled = filled_volume(residual, crack_y);
+    std::printf("crack at y = %g m: gas volume %.6e m2 = hole %.6e + residual void h_r L %.6e\n", crack_y, filled, hole_area,
+                residual * crack_length);
+    EXPECT_NEAR(filled, hole_area + residual * crack_length, 1e-9 * hole_area) << "crack at y = " << crack_y;
+  }
 }
 
 }  // namespace

@@ -38,6 +38,18 @@ TEST(VoidRaster, CrackAreaGoesToTheCellsItCrosses) {
   EXPECT_GT(g.void_fraction[grid.index(9, 7)], 0.0);
 }
 
+TEST(VoidRaster, CracksAlongGridLinesKeepTheirWholeArea) {
+  // Grid lines at −0.5 + k 0.1: y = 0 and x = 0 round (0.5/0.1 < 5 in floating point) into the
+  // cells below them, where the half-open cells do not hold them.
+  const FlowGrid grid{-0.5, -0.5, 0.1, 0.1, 10, 10};
+  for (const CrackVoid& crack : {CrackVoid{0.05, 0.0, 0.45, 0.0, 8e-6}, CrackVoid{0.0, -0.42, 0.0, 0.31, 5e-6}}) {
+    const PorousGeometry g = rasterise_cracks(grid, {crack});
+    double total = 0.0;
+    for (const double fraction : g.void_fraction) total += fraction * grid.dx * grid.dy;
+    EXPECT_NEAR(total, crack.area, 1e-18) << "crack from (" << crack.ax << ", " << crack.ay << ")";
+  }
+}
+
 TEST(VoidRaster, HeightsGiveTheCubicLawOfACellsCracks) {
   // Two cracks in one cell, apertures 0.1 and 0.3 mm, along x and at 60 degrees: the cell's
   // conductances α h̄_x², α h̄_y² are the sums of h³ L t_x² / A and h³ L t_y² / A of its cracks.
