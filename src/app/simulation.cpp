@@ -255,6 +255,12 @@ public:
   }
   void write_snapshot() {
     fields_.write(solver_);
+    // With run.crack_frames, the crack map of every snapshot too: frames for an animation.
+    if (scenario_.run.crack_frames && solver_.has_joints()) {
+      std::filesystem::create_directories(out_ / "frames");
+      output::write_cracks_png(solver_, fmt::format("{} - t = {:.3f} ms", scenario_.name, solver_.time() * 1e3),
+                               out_ / "frames" / fmt::format("cracks_{:04d}.png", fields_.snapshots() - 1));
+    }
     fdem::check_triangles(solver_);  // a snapshot of inverted elements is written, then the run stops
   }
   void check_state() {

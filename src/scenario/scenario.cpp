@@ -386,6 +386,8 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
       run.has("probe_interval") ? run.positive("probe_interval") : scenario.run.end_time / default_probe_rows;
   scenario.run.stop_at_arrest = run.boolean("stop_at_arrest");
   scenario.run.arrest_time = run.positive("arrest_time");
+  scenario.run.crack_frames = run.boolean("crack_frames");
+  if (run.has("crack_frames") && (particles || !fractures)) scenario.ignored.push_back("run.crack_frames");  // no joints to draw
   if (scenario.run.stop_at_arrest && particles)
     run.fail("stop_at_arrest", "'stop_at_arrest' is read by [solver] method = \"fdem\" only (it watches joints and gas)");
 

@@ -92,6 +92,7 @@ struct RunSpec {
   double energy_interval = 0.0;   ///< between energy.csv rows [s]
   double probe_interval = 0.0;    ///< between probes.csv rows [s] (peak velocities see every step)
   bool stop_at_arrest = false;    ///< end once the cracks have arrested (app/crack_arrest.hpp)
+  bool crack_frames = false;      ///< a crack map per snapshot, frames/cracks_NNNN.png
   double arrest_time = 1e-3;      ///< without a new break, for arrest [s]
 };
 

@@ -393,6 +393,13 @@ ParameterSchema make_schema() {
              "broken for arrest_time since the last hole fired, and every hole's gas pressure is below the "
              "smallest in-situ principal stress there (atmospheric without [in_situ]); FDEM",
              {}});
+  s.declare({"run.crack_frames",
+             K::boolean,
+             D::dimensionless,
+             "false",
+             "with fracture: also draw the crack map at every field snapshot, frames/cracks_NNNN.png (the frames of "
+             "an animation of the cracks' growth, numbered as fields/fields_NNNN.vtu)",
+             {}});
   number("run.arrest_time", D::time, "1 ms", "time without a new break after which the cracks count as arrested");
   number("run.probe_interval", D::time, std::nullopt,
          "time between probes.csv rows (default: end_time/1000; the peak "

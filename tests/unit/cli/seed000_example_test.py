@@ -25,7 +25,7 @@ BRISANCE = None  # set from argv in __main__
 REDUCED = ["mesh.size_at_holes=40 mm", "mesh.size_max=80 mm", "run.end_time=0.4 ms",
            "run.output_interval=0.4 ms", "gas.cell_size=160 mm"]
 ELEVATION_REDUCED = ["mesh.size_at_holes=250 mm", "mesh.size_max=500 mm", "run.end_time=0.6 ms",
-                     "run.output_interval=0.6 ms", "gas.cell_size=1 m"]
+                     "run.output_interval=0.3 ms", "gas.cell_size=1 m", "run.crack_frames=true"]
 
 
 class Seed000ExampleTest(unittest.TestCase):
@@ -71,6 +71,11 @@ class Seed000ExampleTest(unittest.TestCase):
             # A bench section writes its muckpile, and measures the burden to the named face.
             run = next((out / "runs").iterdir())
             self.assertTrue((run / "muckpile.csv").is_file() and (run / "muckpile.png").is_file())
+            # run.crack_frames: a crack map per snapshot, numbered as the snapshots (every 0.3 ms and the end).
+            snapshots = sorted(p.name for p in (run / "fields").glob("fields_*.vtu"))
+            frames = sorted(p.name for p in (run / "frames").glob("cracks_*.png"))
+            self.assertGreaterEqual(len(snapshots), 3)
+            self.assertEqual([f.replace("cracks_", "fields_").replace(".png", ".vtu") for f in frames], snapshots)
             with open(run / "summary.json") as f:
                 summary = json.load(f)
             self.assertEqual(summary["blast"]["free_face"], "face")
