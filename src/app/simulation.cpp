@@ -341,7 +341,7 @@ nlohmann::json holes_summary(const scenario::Scenario& scenario) {
       entry["stemming_length"] = hole.collar - hole.geometry.top;
       entry["column_length"] = hole.column_length;
       entry["stemmed"] = hole.stemmed;
-      entry["initiation"] = std::array{"bottom", "top", "simultaneous"}[static_cast<int>(hole.initiation)];
+      entry["initiation"] = scenario::initiation_names[static_cast<int>(hole.initiation)];
       if (hole.detonation_velocity > 0.0) entry["detonation_velocity"] = hole.detonation_velocity;
     }
     if (auto charge = scenario::resolve_charge(scenario, hole)) {

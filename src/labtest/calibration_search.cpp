@@ -161,7 +161,7 @@ std::string calibrated_toml(const scenario::Scenario& scenario) {
   text += fmt::format("density = \"{:.6g} kg/m3\"\n", rock.density);
   text += fmt::format("youngs_modulus = \"{:.6g} GPa\"\n", rock.youngs_modulus / 1e9);
   text += fmt::format("poisson_ratio = {:.6g}\n", rock.poisson_ratio);
-  text += fmt::format("plane = \"{}\"\n", std::array{"strain", "stress", "axisymmetric"}[static_cast<int>(rock.plane)]);
+  text += fmt::format("plane = \"{}\"\n", material::plane_assumption_names[static_cast<int>(rock.plane)]);
   text += fmt::format("damping = {:.6g}\n", scenario.damping_ratio);
   if (!scenario.fracture) return text;
   const fracture::FractureParameters& f = *scenario.fracture;

@@ -8,6 +8,8 @@ namespace brisance::material {
 
 /// 2D idealisation of the out-of-plane direction.
 enum class PlaneAssumption { strain, stress, axisymmetric };
+/// Scenario names of the assumptions (rock.plane), indexed by PlaneAssumption.
+inline constexpr std::string_view plane_assumption_names[] = {"strain", "stress", "axisymmetric"};
 
 /// Isotropic elastic rock. In the solver it acts as a St Venant–Kirchhoff material
 /// (S = λ tr(E) I + 2 μ E on the Green–Lagrange strain E), which is linear elasticity for small

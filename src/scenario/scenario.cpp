@@ -228,10 +228,10 @@ Scenario read_scenario(const ScenarioDocument& document, const std::filesystem::
   if (!particles) {
     scenario.rock.youngs_modulus = rock.positive("youngs_modulus");
     scenario.rock.poisson_ratio = rock.number("poisson_ratio");
-    const std::string plane = rock.string("plane");
-    scenario.rock.plane = plane == "strain"   ? material::PlaneAssumption::strain
-                          : plane == "stress" ? material::PlaneAssumption::stress
-                                              : material::PlaneAssumption::axisymmetric;
+    const std::string plane = rock.string("plane");  // one of the names (the schema's choices)
+    scenario.rock.plane = static_cast<material::PlaneAssumption>(
+        std::find(std::begin(material::plane_assumption_names), std::end(material::plane_assumption_names), plane) -
+        std::begin(material::plane_assumption_names));
     if (scenario.rock.plane == material::PlaneAssumption::axisymmetric)
       for (const char* name : {"fracture", "gas", "in_situ"})
         if (document.has_section(name) && (std::string_view(name) == "in_situ" || document.section(name).boolean("enabled")))

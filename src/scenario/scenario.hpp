@@ -45,6 +45,8 @@ inline constexpr std::string_view boundary_side_names[] = {"left", "right", "top
 
 /// Where a slot's charge column is initiated.
 enum class Initiation { bottom, top, simultaneous };
+/// Scenario names of the initiations (hole.initiation), indexed by Initiation.
+inline constexpr std::string_view initiation_names[] = {"bottom", "top", "simultaneous"};
 
 /// A hole and what loads it.
 struct HoleSpec {

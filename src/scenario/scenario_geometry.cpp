@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace brisance::scenario {
@@ -40,9 +41,9 @@ void read_slot(const ScenarioDocument& document, const Section& h, HoleSpec& hol
   }
   hole.collar = top;
   const std::string initiation = h.string("initiation");
-  hole.initiation = initiation == "top"      ? Initiation::top
-                    : initiation == "bottom" ? Initiation::bottom
-                                             : Initiation::simultaneous;
+  // One of the names (the schema's choices).
+  hole.initiation = static_cast<Initiation>(std::find(std::begin(initiation_names), std::end(initiation_names), initiation) -
+                                            std::begin(initiation_names));
   if (h.has("detonation_velocity")) {
     if (hole.initiation == Initiation::simultaneous)
       ignored.push_back(h.path() + ".detonation_velocity");  // an instantaneous column has no speed

@@ -80,7 +80,7 @@ ParameterSchema make_schema() {
   text("hole[].initiation", "bottom",
        "shape = \"slot\": where the charge column is initiated; the pulse travels along it at detonation_velocity "
        "(bottom, top), or loads the whole column at once (simultaneous: infinite VOD, seed 000 Fig. 6)",
-       {"bottom", "top", "simultaneous"});
+       {std::begin(initiation_names), std::end(initiation_names)});
   number("hole[].detonation_velocity", D::velocity, std::nullopt,
          "shape = \"slot\": the speed of the detonation along the column (default: the charge's detonation_velocity; "
          "required for a [[pressure]] charge unless initiation = \"simultaneous\")");
@@ -150,7 +150,7 @@ ParameterSchema make_schema() {
   text("rock.plane", "strain",
        "2D idealisation: plane strain, plane stress, or axisymmetric (x the radius, the axis at x = 0, the rock at "
        "x >= 0; forces and energies per radian; a continuum for now: no [fracture] or [gas])",
-       {"strain", "stress", "axisymmetric"});
+       {std::begin(material::plane_assumption_names), std::end(material::plane_assumption_names)});
 
   number("rock.damping", D::dimensionless, "0",
          "element viscous damping ratio k_mu (seed 001 Table 1: 1.0): viscosity "
